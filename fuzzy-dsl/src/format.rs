@@ -1,0 +1,1 @@
+//! The canonical FCL formatter (IEC style) and the fuzzylite-dialect writer.

@@ -1,0 +1,50 @@
+//! `fuzzy-dsl`: FCL (IEC 61131-7 Fuzzy Control Language) for Rust.
+//!
+//! It reads the union of the IEC, jFuzzyLogic and fuzzylite 6 dialects, reports
+//! every problem with `file:line:col` and a caret, formats files canonically, and
+//! compiles a validated [`model::FunctionBlock`] into an [`engine::Engine`] that
+//! evaluates exactly and without allocating.
+//!
+//! Data flows one way: text → [`parse`] → [`model`] → [`validate`] → [`engine`].
+//!
+//! ```
+//! let src = "FUNCTION_BLOCK t
+//! VAR_INPUT x : REAL; END_VAR
+//! VAR_OUTPUT y : REAL; END_VAR
+//! FUZZIFY x TERM lo := (0, 1) (10, 0); TERM hi := (0, 0) (10, 1); END_FUZZIFY
+//! DEFUZZIFY y TERM lo := (0, 1) (10, 0); TERM hi := (0, 0) (10, 1);
+//!   METHOD : COG; DEFAULT := 0; RANGE := (0 .. 10); END_DEFUZZIFY
+//! RULEBLOCK r AND : MIN; ACT : MIN; ACCU : MAX;
+//!   RULE 1 : IF x IS lo THEN y IS lo;
+//!   RULE 2 : IF x IS hi THEN y IS hi;
+//! END_RULEBLOCK
+//! END_FUNCTION_BLOCK";
+//! let (file, _warnings) = fuzzy_dsl::load(src).expect("valid FCL");
+//! assert_eq!(file.blocks[0].name, "t");
+//! ```
+
+pub mod capi;
+pub mod diag;
+pub mod engine;
+pub mod format;
+pub mod model;
+pub mod parse;
+pub mod validate;
+
+pub use diag::{Diagnostic, Severity};
+pub use engine::{Engine, EngineOptions};
+pub use model::{FclFile, FunctionBlock};
+
+/// Parses and validates `src`.
+///
+/// On success returns the model and the warnings; on failure returns every error
+/// (and warning) found, so a caller can report them all in one run.
+pub fn load(src: &str) -> Result<(FclFile, Vec<Diagnostic>), Vec<Diagnostic>> {
+    let file = parse::parse(src)?;
+    let diags = validate::validate(&file);
+    if diags.iter().any(Diagnostic::is_error) {
+        Err(diags)
+    } else {
+        Ok((file, diags))
+    }
+}
