@@ -231,6 +231,16 @@ pub enum Activation {
     Min,
     /// Scale (Larsen).
     Prod,
+    /// fuzzylite `ACT : BDIF`: bounded difference.
+    BoundedDifference,
+    /// fuzzylite `ACT : DPROD`: drastic product.
+    DrasticProduct,
+    /// fuzzylite `ACT : EPROD`: Einstein product.
+    EinsteinProduct,
+    /// fuzzylite `ACT : HPROD`: Hamacher product.
+    HamacherProduct,
+    /// fuzzylite `ACT : NMIN`: nilpotent minimum.
+    NilpotentMinimum,
 }
 
 /// A linguistic term: a name and its membership function.
@@ -424,8 +434,9 @@ pub struct Proposition {
     /// `IS NOT` (IEC/jFuzzyLogic): 1 − μ.
     pub negated: bool,
     /// fuzzylite hedges in written order (applied right to left, innermost last).
+    /// `negated` applies after all of them: `x IS NOT very t` is 1 − μ².
     pub hedges: Vec<Hedge>,
-    /// The term name.
+    /// The term name; empty when the last hedge is `any` (`x is any`).
     pub term: String,
     /// Span of the term name.
     pub term_span: Span,

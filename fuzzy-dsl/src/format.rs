@@ -1,1 +1,0 @@
-//! The canonical FCL formatter (IEC style) and the fuzzylite-dialect writer.
