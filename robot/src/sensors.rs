@@ -1,0 +1,205 @@
+//! The Distance Sensor block (paper §3): rays from the robot's centre.
+//!
+//! Ray `i` points at `θ + angle_i` along `(sin φ, cos φ)`, so a negative angle looks
+//! left and a positive one right (the default is −30°, 0, +30°: e1 left, e2 front,
+//! e3 right). Each reading is the distance from the robot's centre to the nearest
+//! segment or disc on the ray, saturated at the range (30 cm by default), as the
+//! paper's MinMax and saturation blocks do.
+
+use crate::geometry::{heading_vector, ray_disc, Disc};
+use crate::kinematics::Pose;
+use crate::obstacles::ObstacleMap;
+use serde::{Deserialize, Serialize};
+
+/// Parameters of the distance sensors.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SensorParams {
+    /// Ray angles relative to the heading, degrees (negative = left).
+    pub angles_deg: Vec<f64>,
+    /// Range in cm; a ray that hits nothing closer reads exactly this.
+    pub range: f64,
+}
+
+impl Default for SensorParams {
+    fn default() -> Self {
+        SensorParams {
+            angles_deg: vec![-30.0, 0.0, 30.0],
+            range: 30.0,
+        }
+    }
+}
+
+impl SensorParams {
+    /// Checks that the range is positive and finite and the angles are finite.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.range.is_finite() && self.range > 0.0) {
+            return Err(format!(
+                "sensor range must be positive and finite, got {}",
+                self.range
+            ));
+        }
+        if self.angles_deg.is_empty() {
+            return Err("at least one sensor angle is needed".into());
+        }
+        if let Some(a) = self.angles_deg.iter().find(|a| !a.is_finite()) {
+            return Err(format!("sensor angle {a} is not finite"));
+        }
+        Ok(())
+    }
+
+    /// Number of rays.
+    pub fn count(&self) -> usize {
+        self.angles_deg.len()
+    }
+
+    /// Measures every ray at `pose`, against `map` and the `discs` (other robots),
+    /// writing one reading per ray into `out` (which must have [`Self::count`] entries).
+    pub fn measure(&self, map: &ObstacleMap, discs: &[Disc], pose: &Pose, out: &mut [f64]) {
+        let origin = pose.position();
+        for (reading, angle) in out.iter_mut().zip(&self.angles_deg) {
+            let dir = heading_vector(pose.theta + angle.to_radians());
+            let mut d = map.cast(origin, dir, self.range);
+            for disc in discs {
+                if let Some(t) = ray_disc(origin, dir, disc) {
+                    d = d.min(t);
+                }
+            }
+            *reading = d;
+        }
+    }
+
+    /// Groups per-ray readings into the controller's (left, front, right): the
+    /// minimum over rays with negative, zero and positive angle; a group without rays
+    /// reads the range. For the default three rays this is just (e1, e2, e3).
+    pub fn group(&self, readings: &[f64]) -> [f64; 3] {
+        let mut g = [self.range; 3];
+        for (r, a) in readings.iter().zip(&self.angles_deg) {
+            let k = if *a < -1e-9 {
+                0
+            } else if *a > 1e-9 {
+                2
+            } else {
+                1
+            };
+            g[k] = g[k].min(*r);
+        }
+        g
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Segment;
+    use nalgebra::Point2;
+
+    fn read(segs: Vec<Segment>, pose: Pose) -> Vec<f64> {
+        let p = SensorParams::default();
+        let map = ObstacleMap::new(segs);
+        let mut out = vec![0.0; 3];
+        p.measure(&map, &[], &pose, &mut out);
+        out
+    }
+
+    fn near(a: &[f64], b: &[f64]) -> bool {
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+    }
+
+    #[test]
+    fn wall_ahead_hand_computed() {
+        // Wall y = 20 across the path: front 20, sides 20/cos 30° = 23.094.
+        let r = read(vec![Segment::new(-50.0, 20.0, 50.0, 20.0)], Pose::default());
+        let side = 20.0 / 30f64.to_radians().cos();
+        assert!(near(&r, &[side, 20.0, side]), "{r:?}");
+        // Moved back to y = −15: front 35 > 30 saturates, sides 40.4 too.
+        let r = read(
+            vec![Segment::new(-50.0, 20.0, 50.0, 20.0)],
+            Pose::new(0.0, -15.0, 0.0),
+        );
+        assert!(near(&r, &[30.0, 30.0, 30.0]), "{r:?}");
+    }
+
+    #[test]
+    fn left_and_right_rays() {
+        // A wall on the left, x = −10, running along +y: only the −30° ray sees it,
+        // at 10 / sin 30° = 20.
+        let r = read(
+            vec![Segment::new(-10.0, -100.0, -10.0, 100.0)],
+            Pose::default(),
+        );
+        assert!(near(&r, &[20.0, 30.0, 30.0]), "{r:?}");
+        // Heading 90° (+x): a wall at y = −10 is now on the right.
+        let r = read(
+            vec![Segment::new(-100.0, -10.0, 100.0, -10.0)],
+            Pose::from_degrees(0.0, 0.0, 90.0),
+        );
+        assert!(near(&r, &[30.0, 30.0, 20.0]), "{r:?}");
+    }
+
+    #[test]
+    fn endpoint_on_the_ray() {
+        // The front ray ends exactly on the wall's endpoint (0, 12).
+        let r = read(vec![Segment::new(0.0, 12.0, 40.0, 12.0)], Pose::default());
+        assert!((r[1] - 12.0).abs() < 1e-9, "{r:?}");
+        // The right ray at 30° reaches x = 12·tan 30° = 6.93 on y = 12: inside.
+        assert!((r[2] - 12.0 / 30f64.to_radians().cos()).abs() < 1e-9);
+        assert_eq!(r[0], 30.0);
+    }
+
+    #[test]
+    fn parallel_and_collinear() {
+        // Parallel to the front ray, 1 cm to its side: the front ray misses; the
+        // right ray at 30° crosses x = 1 at y = 1.73, inside the wall.
+        let r = read(vec![Segment::new(1.0, 0.0, 1.0, 25.0)], Pose::default());
+        assert_eq!(r[1], 30.0);
+        assert!((r[2] - 2.0).abs() < 1e-9, "{r:?}");
+        // Collinear with the front ray, from y = 8 to 18: the front reads 8.
+        let r = read(vec![Segment::new(0.0, 8.0, 0.0, 18.0)], Pose::default());
+        assert!(near(&r, &[30.0, 8.0, 30.0]), "{r:?}");
+    }
+
+    #[test]
+    fn nearest_of_several() {
+        let r = read(
+            vec![
+                Segment::new(-50.0, 25.0, 50.0, 25.0),
+                Segment::new(-50.0, 15.0, 50.0, 15.0),
+                Segment::new(-50.0, -5.0, 50.0, -5.0),
+            ],
+            Pose::default(),
+        );
+        assert!((r[1] - 15.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn discs_are_seen() {
+        let p = SensorParams::default();
+        let mut out = vec![0.0; 3];
+        let disc = Disc {
+            center: Point2::new(0.0, 25.0),
+            radius: 5.0,
+        };
+        p.measure(&ObstacleMap::default(), &[disc], &Pose::default(), &mut out);
+        assert!(near(&out, &[30.0, 20.0, 30.0]), "{out:?}");
+    }
+
+    #[test]
+    fn grouping() {
+        let p = SensorParams {
+            angles_deg: vec![-60.0, -20.0, 20.0, 60.0],
+            range: 30.0,
+        };
+        assert_eq!(p.group(&[10.0, 20.0, 25.0, 5.0]), [10.0, 30.0, 5.0]);
+        assert_eq!(
+            SensorParams::default().group(&[1.0, 2.0, 3.0]),
+            [1.0, 2.0, 3.0]
+        );
+        assert!(SensorParams {
+            range: 0.0,
+            ..Default::default()
+        }
+        .validate()
+        .is_err());
+    }
+}
