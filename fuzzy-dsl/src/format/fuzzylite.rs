@@ -1,0 +1,673 @@
+//! The fuzzylite-dialect writer: what fuzzylite 6's `FclImporter` reads.
+//!
+//! fuzzylite reads FCL line by line, so every statement gets its own line. Its
+//! rules use lower-case `if`/`then`/`and`/`or`/`is`/`with`, join conclusions with
+//! `and` and carry one weight at their end; `ACCU` lives in `DEFUZZIFY`; comments
+//! are `//`. The mapping is exact:
+//!
+//! * a point list is a fuzzylite `Discrete` written as pairs, which fuzzylite
+//!   evaluates the same way (linear in between, flat beyond the ends);
+//! * a singleton of an output defuzzified by a weighted method is a `Constant`;
+//! * `ACCU` written in a rule block goes to every output that block concludes;
+//! * an output without `METHOD` gets `COG`, the model's documented default;
+//! * a `NOT (…)` around a compound antecedent (which fuzzylite would silently
+//!   drop) is pushed down to the propositions by De Morgan's law, which requires
+//!   the block's AND and OR to be dual (MIN/MAX, PROD/ASUM, …); a single `NOT`
+//!   under MIN/MAX is bit-identical, anything else equal up to rounding;
+//! * per-conclusion weights become rule weights, splitting a rule into adjacent
+//!   rules when its conclusions have different weights (each output still sees its
+//!   contributions in the same order).
+//!
+//! What has no exact fuzzylite counterpart is an error with a span: local
+//! variables, several function blocks, `OPTION` blocks, jFuzzyLogic weighted
+//! singletons, a singleton outside a weighted output, an output without RANGE,
+//! an output whose rule blocks disagree on ACCU, a missing AND/OR/ACT operator
+//! that a rule needs, and names fuzzylite reserves.
+
+use super::comments::{Anchor, Placement, Setting, VarKindKey};
+use super::iec::{activation_name, fuzzylite_shape, header, hedge_name, snorm_name, tnorm_name};
+use super::number;
+use super::writer::{CommentStyle, Writer};
+use crate::diag::Diagnostic;
+use crate::model::{
+    Antecedent, BinOp, Conclusion, DefuzzMethod, FclFile, FnExpr, FunctionBlock, Membership, Rule,
+    RuleBlock, SNorm, Span, TNorm, Term, VarKind, Variable,
+};
+
+/// Words fuzzylite's rule parser treats as keywords or hedges.
+const RESERVED: [&str; 12] = [
+    "if",
+    "then",
+    "and",
+    "or",
+    "is",
+    "with",
+    "not",
+    "very",
+    "somewhat",
+    "extremely",
+    "seldom",
+    "any",
+];
+
+/// The functions fuzzylite 6's `Function` term knows.
+const FUNCTIONS: [&str; 34] = [
+    "gt", "ge", "eq", "neq", "le", "lt", "min", "max", "acos", "asin", "atan", "ceil", "cos",
+    "cosh", "exp", "abs", "fabs", "floor", "log", "log10", "round", "sin", "sinh", "sqrt", "tan",
+    "tanh", "log1p", "acosh", "asinh", "atanh", "pow", "atan2", "fmod", "expm1",
+];
+
+pub(super) fn write(file: &FclFile, src: Option<&str>) -> Result<String, Vec<Diagnostic>> {
+    let mut errors = Vec::new();
+    let Some(fb) = file.blocks.first() else {
+        return Err(vec![Diagnostic::error(
+            "the file has no FUNCTION_BLOCK to write for fuzzylite",
+            Span::default(),
+        )]);
+    };
+    for extra in &file.blocks[1..] {
+        errors.push(Diagnostic::error(
+            "fuzzylite reads only the first FUNCTION_BLOCK of a file",
+            extra.span,
+        ));
+    }
+    let mut w = Writer::new(Placement::new(file, src), CommentStyle::SlashSlash, "  ");
+    write_block(&mut w, fb, &mut errors);
+    if errors.is_empty() {
+        Ok(w.finish())
+    } else {
+        Err(errors)
+    }
+}
+
+fn write_block(w: &mut Writer, fb: &FunctionBlock, errors: &mut Vec<Diagnostic>) {
+    check_names(fb, errors);
+    for option in &fb.options {
+        errors.push(Diagnostic::error(
+            "fuzzylite has no OPTION blocks; remove it to export for fuzzylite",
+            option.span,
+        ));
+    }
+    for var in fb.variables.iter().filter(|v| v.kind == VarKind::Local) {
+        errors.push(Diagnostic::error(
+            format!(
+                "fuzzylite has no local variables (VAR); declare `{}` in VAR_OUTPUT to chain through it",
+                var.name
+            ),
+            var.span,
+        ));
+    }
+
+    w.line(
+        0,
+        &header("FUNCTION_BLOCK", &fb.name),
+        Some(Anchor::Block(0)),
+    );
+    for (kind, keyword) in [
+        (VarKind::Input, "VAR_INPUT"),
+        (VarKind::Output, "VAR_OUTPUT"),
+    ] {
+        let section = Anchor::Section(0, VarKindKey::from(kind));
+        let mut vars = fb
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.kind == kind)
+            .peekable();
+        if vars.peek().is_none() {
+            continue;
+        }
+        w.blank();
+        w.line(0, keyword, Some(section));
+        for (v, var) in vars {
+            w.line(
+                1,
+                &format!("{}: REAL;", var.name),
+                Some(Anchor::VarDecl(0, v)),
+            );
+        }
+        w.close(0, 1, "END_VAR", section);
+    }
+    for (v, var) in fb.variables.iter().enumerate() {
+        if var.kind == VarKind::Input {
+            w.blank();
+            write_fuzzify(w, v, var, errors);
+        }
+    }
+    for (v, var) in fb.variables.iter().enumerate() {
+        if var.kind == VarKind::Output {
+            w.blank();
+            write_defuzzify(w, fb, v, var, errors);
+        }
+    }
+    for (r, rb) in fb.rule_blocks.iter().enumerate() {
+        w.blank();
+        write_rule_block(w, fb, r, rb, errors);
+    }
+    w.blank();
+    w.close(0, 0, "END_FUNCTION_BLOCK", Anchor::Block(0));
+}
+
+fn check_names(fb: &FunctionBlock, errors: &mut Vec<Diagnostic>) {
+    let reserved = |name: &str| RESERVED.contains(&name);
+    for var in &fb.variables {
+        if reserved(&var.name) {
+            errors.push(Diagnostic::error(
+                format!(
+                    "fuzzylite reads `{}` as a rule keyword; rename the variable",
+                    var.name
+                ),
+                var.span,
+            ));
+        }
+        for term in &var.terms {
+            if reserved(&term.name) {
+                errors.push(Diagnostic::error(
+                    format!(
+                        "fuzzylite reads `{}` as a rule keyword; rename the term",
+                        term.name
+                    ),
+                    term.span,
+                ));
+            }
+        }
+    }
+}
+
+fn range_line(lo: f64, hi: f64) -> String {
+    format!("RANGE := ({} .. {});", number(lo), number(hi))
+}
+
+fn write_fuzzify(w: &mut Writer, v: usize, var: &Variable, errors: &mut Vec<Diagnostic>) {
+    let anchor = Anchor::VarBlock(0, v);
+    let setting = |s| Some(Anchor::VarSetting(0, v, s));
+    w.line(0, &format!("FUZZIFY {}", var.name), Some(anchor));
+    if let Some((lo, hi)) = var.range {
+        w.line(1, &range_line(lo, hi), setting(Setting::Range));
+    }
+    for (t, term) in var.terms.iter().enumerate() {
+        match term_text(term, None) {
+            Ok(text) => w.line(
+                1,
+                &format!("TERM {} := {text};", term.name),
+                Some(Anchor::Term(0, v, t)),
+            ),
+            Err(message) => errors.push(Diagnostic::error(message, term.span)),
+        }
+    }
+    if var.lock_previous || var.lock_range {
+        errors.push(Diagnostic::error(
+            format!("fuzzylite cannot LOCK the input `{}`", var.name),
+            var.block_span.unwrap_or(var.span),
+        ));
+    }
+    if !var.enabled {
+        w.line(1, "ENABLED : FALSE;", setting(Setting::Enabled));
+    }
+    w.close(0, 1, "END_FUZZIFY", anchor);
+}
+
+/// The accumulation of `var`: its own `ACCU`, or the one of the rule blocks that
+/// conclude it, which must agree.
+fn accumulation(fb: &FunctionBlock, var: &Variable) -> Result<Option<SNorm>, String> {
+    let own = var.defuzzify.as_ref().and_then(|d| d.accu);
+    let mut found: Option<SNorm> = own;
+    for rb in &fb.rule_blocks {
+        let Some(accu) = rb.accu else { continue };
+        let concludes = rb
+            .rules
+            .iter()
+            .any(|r| r.conclusions.iter().any(|c| c.var == var.name));
+        if !concludes {
+            continue;
+        }
+        match found {
+            Some(previous) if previous != accu => {
+                return Err(format!(
+                    "`{}` is accumulated with both {} and {}; fuzzylite has one ACCU per output",
+                    var.name,
+                    snorm_name(previous),
+                    snorm_name(accu)
+                ))
+            }
+            _ => found = Some(accu),
+        }
+    }
+    Ok(found)
+}
+
+fn is_weighted(method: DefuzzMethod) -> bool {
+    matches!(
+        method,
+        DefuzzMethod::Cogs | DefuzzMethod::WeightedAverage | DefuzzMethod::WeightedSum
+    )
+}
+
+fn write_defuzzify(
+    w: &mut Writer,
+    fb: &FunctionBlock,
+    v: usize,
+    var: &Variable,
+    errors: &mut Vec<Diagnostic>,
+) {
+    let anchor = Anchor::VarBlock(0, v);
+    let setting = |s| Some(Anchor::VarSetting(0, v, s));
+    let where_ = var.block_span.unwrap_or(var.span);
+    let method = var
+        .defuzzify
+        .as_ref()
+        .and_then(|d| d.method)
+        .unwrap_or(DefuzzMethod::Cog);
+    w.line(0, &format!("DEFUZZIFY {}", var.name), Some(anchor));
+    match var.range {
+        Some((lo, hi)) => w.line(1, &range_line(lo, hi), setting(Setting::Range)),
+        None => errors.push(Diagnostic::error(
+            format!(
+                "fuzzylite needs a RANGE for the output `{}` (without one its COG is NaN)",
+                var.name
+            ),
+            where_,
+        )),
+    }
+    for (t, term) in var.terms.iter().enumerate() {
+        match term_text(term, Some(method)) {
+            Ok(text) => w.line(
+                1,
+                &format!("TERM {} := {text};", term.name),
+                Some(Anchor::Term(0, v, t)),
+            ),
+            Err(message) => errors.push(Diagnostic::error(message, term.span)),
+        }
+    }
+    let method_name = match method {
+        DefuzzMethod::Cog => "COG",
+        DefuzzMethod::Coa => "COA",
+        DefuzzMethod::Lm => "LM",
+        DefuzzMethod::Rm => "RM",
+        DefuzzMethod::Mm => "MM",
+        DefuzzMethod::Cogs | DefuzzMethod::WeightedAverage => "COGS",
+        DefuzzMethod::WeightedSum => "COGSS",
+    };
+    w.line(
+        1,
+        &format!("METHOD : {method_name};"),
+        setting(Setting::Method),
+    );
+    match accumulation(fb, var) {
+        Ok(Some(accu)) => {
+            // fuzzylite spells jFuzzyLogic's SUM by its class name.
+            let name = match accu {
+                SNorm::UnboundedSum => "UnboundedSum",
+                other => snorm_name(other),
+            };
+            w.line(1, &format!("ACCU : {name};"), setting(Setting::Accu));
+        }
+        Ok(None) if !is_weighted(method) => errors.push(Diagnostic::error(
+            format!(
+                "the output `{}` has no ACCU; fuzzylite has no default accumulation, so write one",
+                var.name
+            ),
+            where_,
+        )),
+        Ok(None) => {}
+        Err(message) => errors.push(Diagnostic::error(message, where_)),
+    }
+    // LOCK before DEFAULT: fuzzylite's LOCK line resets the previous-value flag,
+    // its DEFAULT line only adds to it.
+    match (var.lock_previous, var.lock_range) {
+        (true, true) => w.line(1, "LOCK : PREVIOUS | RANGE;", setting(Setting::Lock)),
+        (true, false) => w.line(1, "LOCK : PREVIOUS;", setting(Setting::Lock)),
+        (false, true) => w.line(1, "LOCK : RANGE;", setting(Setting::Lock)),
+        (false, false) => {}
+    }
+    let default = var
+        .defuzzify
+        .as_ref()
+        .map(|d| d.default)
+        .unwrap_or_default();
+    let nc = if default.keep_previous { " | NC" } else { "" };
+    w.line(
+        1,
+        &format!("DEFAULT := {}{nc};", number(default.value)),
+        setting(Setting::Default),
+    );
+    if !var.enabled {
+        w.line(1, "ENABLED : FALSE;", setting(Setting::Enabled));
+    }
+    w.close(0, 1, "END_DEFUZZIFY", anchor);
+}
+
+/// The text after `:=` of a term, for an input (`method` is `None`) or an output.
+fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, String> {
+    let name = &term.name;
+    let supports_height = !matches!(
+        term.mf,
+        Membership::Singleton(_)
+            | Membership::Constant(_)
+            | Membership::Linear(_)
+            | Membership::Function { .. }
+    );
+    if term.height != 1.0 && !supports_height {
+        return Err(format!(
+            "fuzzylite cannot scale the term `{name}` by a height"
+        ));
+    }
+    let mut text = match &term.mf {
+        Membership::Points(points) => points
+            .iter()
+            .map(|&(x, y)| format!("({}, {})", number(x), number(y)))
+            .collect::<Vec<_>>()
+            .join(" "),
+        Membership::Singleton(x) => match method {
+            Some(m) if is_weighted(m) => number(*x),
+            _ => {
+                return Err(format!(
+                    "fuzzylite has no singleton term; `{name}` could only be a Constant of a COGS output"
+                ))
+            }
+        },
+        Membership::Singletons(_) => {
+            return Err(format!(
+                "fuzzylite has no weighted singletons (SINGLETONS) for `{name}`"
+            ))
+        }
+        Membership::Function { expr, .. } => {
+            let mut out = String::from("Function ");
+            function_expr(expr, &mut out)?;
+            out
+        }
+        Membership::Constant(value) => number(*value),
+        mf => {
+            let (class, params) = fuzzylite_shape(mf).expect("every other shape has a fuzzylite name");
+            let mut text = class.to_string();
+            for p in params {
+                text.push(' ');
+                text.push_str(&number(p));
+            }
+            text
+        }
+    };
+    if term.height != 1.0 {
+        text.push(' ');
+        text.push_str(&number(term.height));
+    }
+    Ok(text)
+}
+
+/// Writes an expression the way fuzzylite's `Function` parses it: every compound
+/// operand in parentheses, no unary minus (`0-x`), numbers in plain notation.
+fn function_expr(e: &FnExpr, out: &mut String) -> Result<(), String> {
+    let operand = |e: &FnExpr, out: &mut String| -> Result<(), String> {
+        if matches!(e, FnExpr::Binary(..)) {
+            out.push('(');
+            function_expr(e, out)?;
+            out.push(')');
+            Ok(())
+        } else {
+            function_expr(e, out)
+        }
+    };
+    match e {
+        FnExpr::Number(x) => {
+            if !x.is_finite() {
+                return Err(format!(
+                    "fuzzylite's Function cannot hold the number {}",
+                    number(*x)
+                ));
+            }
+            if x.is_sign_negative() {
+                out.push_str(&format!("(0-{})", -x));
+            } else {
+                out.push_str(&format!("{x}"));
+            }
+        }
+        FnExpr::Var(name) => out.push_str(name),
+        FnExpr::Neg(inner) => {
+            out.push_str("(0-");
+            operand(inner, out)?;
+            out.push(')');
+        }
+        FnExpr::Binary(op, l, r) => {
+            operand(l, out)?;
+            out.push(match op {
+                BinOp::Add => '+',
+                BinOp::Sub => '-',
+                BinOp::Mul => '*',
+                BinOp::Div => '/',
+                BinOp::Pow => '^',
+                BinOp::Rem => '%',
+            });
+            operand(r, out)?;
+        }
+        FnExpr::Call(name, args) => {
+            let lower = name.to_ascii_lowercase();
+            if !FUNCTIONS.contains(&lower.as_str()) {
+                return Err(format!("fuzzylite's Function has no function `{name}`"));
+            }
+            out.push_str(&lower);
+            out.push('(');
+            for (i, arg) in args.iter().enumerate() {
+                if i > 0 {
+                    out.push(',');
+                }
+                function_expr(arg, out)?;
+            }
+            out.push(')');
+        }
+    }
+    Ok(())
+}
+
+/// The De Morgan dual of a T-norm.
+fn dual_of_tnorm(t: TNorm) -> Option<SNorm> {
+    Some(match t {
+        TNorm::Min => SNorm::Max,
+        TNorm::Prod => SNorm::ProbabilisticSum,
+        TNorm::BoundedDifference => SNorm::BoundedSum,
+        TNorm::DrasticProduct => SNorm::DrasticSum,
+        TNorm::EinsteinProduct => SNorm::EinsteinSum,
+        TNorm::HamacherProduct => SNorm::HamacherSum,
+        TNorm::NilpotentMinimum => SNorm::NilpotentMaximum,
+    })
+}
+
+fn write_rule_block(
+    w: &mut Writer,
+    fb: &FunctionBlock,
+    r: usize,
+    rb: &RuleBlock,
+    errors: &mut Vec<Diagnostic>,
+) {
+    let anchor = Anchor::RuleBlock(0, r);
+    let setting = |s| Some(Anchor::RuleSetting(0, r, s));
+    w.line(0, &header("RULEBLOCK", &rb.name), Some(anchor));
+    if let Some(and) = rb.and {
+        w.line(
+            1,
+            &format!("AND : {};", tnorm_name(and)),
+            setting(Setting::And),
+        );
+    }
+    if let Some(or) = rb.or {
+        w.line(
+            1,
+            &format!("OR : {};", snorm_name(or)),
+            setting(Setting::Or),
+        );
+    }
+    if let Some(act) = rb.act {
+        w.line(
+            1,
+            &format!("ACT : {};", activation_name(act)),
+            setting(Setting::Act),
+        );
+    }
+    if !rb.enabled {
+        w.line(1, "ENABLED : FALSE;", setting(Setting::Enabled));
+    }
+    for (k, rule) in rb.rules.iter().enumerate() {
+        match rule_lines(fb, rb, rule, k) {
+            Ok(lines) => {
+                for (i, line) in lines.iter().enumerate() {
+                    let anchor = (i == 0).then_some(Anchor::Rule(0, r, k));
+                    w.line(1, line, anchor);
+                }
+            }
+            Err(message) => errors.push(Diagnostic::error(message, rule.span)),
+        }
+    }
+    w.close(0, 1, "END_RULEBLOCK", anchor);
+}
+
+/// One or more fuzzylite rule lines for `rule`.
+fn rule_lines(
+    fb: &FunctionBlock,
+    rb: &RuleBlock,
+    rule: &Rule,
+    k: usize,
+) -> Result<Vec<String>, String> {
+    let label = rule.label.clone().unwrap_or_else(|| (k + 1).to_string());
+    if label.contains(':') {
+        return Err(format!("fuzzylite cannot read the rule label `{label}`"));
+    }
+    let mut text = String::new();
+    lower_antecedent(&rule.antecedent, 0, rb, &mut text)?;
+    let needs_act = rule.conclusions.iter().any(|c| {
+        fb.variable(&c.var).is_some_and(|v| {
+            let method = v
+                .defuzzify
+                .as_ref()
+                .and_then(|d| d.method)
+                .unwrap_or(DefuzzMethod::Cog);
+            !is_weighted(method)
+        })
+    });
+    if needs_act && rb.act.is_none() {
+        return Err(
+            "this rule concludes an output defuzzified by area, but its rule block sets no ACT; fuzzylite has no default activation".into(),
+        );
+    }
+    // Group adjacent conclusions that end up with the same weight.
+    let weight_of = |c: &Conclusion| -> Result<Option<f64>, String> {
+        match (rule.weight, c.weight) {
+            (w, None) => Ok(w),
+            (None, w) => Ok(w),
+            (Some(_), Some(_)) => Err(
+                "this rule has both a rule weight and a conclusion weight; fuzzylite has one weight per rule".into(),
+            ),
+        }
+    };
+    let mut groups: Vec<(Option<f64>, Vec<&Conclusion>)> = Vec::new();
+    for c in &rule.conclusions {
+        let weight = weight_of(c)?;
+        match groups.iter_mut().find(|(w, _)| same_weight(*w, weight)) {
+            Some((_, members)) => members.push(c),
+            None => groups.push((weight, vec![c])),
+        }
+    }
+    let mut lines = Vec::new();
+    for (weight, members) in groups {
+        let conclusions: Vec<String> = members.iter().map(|c| conclusion(c)).collect();
+        let mut line = format!(
+            "RULE {label} : if {text} then {}",
+            conclusions.join(" and ")
+        );
+        if let Some(weight) = weight {
+            line.push_str(" with ");
+            line.push_str(&number(weight));
+        }
+        lines.push(line);
+    }
+    Ok(lines)
+}
+
+fn same_weight(a: Option<f64>, b: Option<f64>) -> bool {
+    match (a, b) {
+        (None, None) => true,
+        (Some(x), Some(y)) => x.to_bits() == y.to_bits(),
+        _ => false,
+    }
+}
+
+fn conclusion(c: &Conclusion) -> String {
+    let mut text = format!("{} is", c.var);
+    for h in &c.hedges {
+        text.push(' ');
+        text.push_str(hedge_name(*h));
+    }
+    text.push(' ');
+    text.push_str(&c.term);
+    text
+}
+
+/// Writes `a` with `negations` pending `not`s pushed down to its propositions.
+fn lower_antecedent(
+    a: &Antecedent,
+    negations: usize,
+    rb: &RuleBlock,
+    out: &mut String,
+) -> Result<(), String> {
+    match a {
+        Antecedent::Is(p) => {
+            out.push_str(&p.var);
+            out.push_str(" is");
+            let nots = negations + usize::from(p.negated);
+            for _ in 0..nots {
+                out.push_str(" not");
+            }
+            for h in &p.hedges {
+                out.push(' ');
+                out.push_str(hedge_name(*h));
+            }
+            if !p.term.is_empty() {
+                out.push(' ');
+                out.push_str(&p.term);
+            }
+            Ok(())
+        }
+        Antecedent::Not(inner) => lower_antecedent(inner, negations + 1, rb, out),
+        Antecedent::And(l, r) | Antecedent::Or(l, r) => {
+            let is_and = matches!(a, Antecedent::And(..));
+            // An even number of negations cancels; an odd one swaps AND and OR.
+            let negate = negations % 2 == 1;
+            if negate {
+                let dual_ok = match (rb.and, rb.or) {
+                    (Some(t), Some(s)) => dual_of_tnorm(t) == Some(s),
+                    _ => false,
+                };
+                if !dual_ok {
+                    return Err(
+                        "fuzzylite drops a rule with NOT (…) around AND/OR; it can only be rewritten by De Morgan's law when the block's AND and OR are dual (MIN/MAX, PROD/ASUM, …)".into(),
+                    );
+                }
+            }
+            let op_is_and = is_and != negate;
+            if op_is_and && rb.and.is_none() {
+                return Err("this rule uses AND but its rule block sets no AND operator; fuzzylite has no default".into());
+            }
+            if !op_is_and && rb.or.is_none() {
+                return Err("this rule uses OR but its rule block sets no OR operator; fuzzylite has no default".into());
+            }
+            let pending = usize::from(negate);
+            let operand = |e: &Antecedent, out: &mut String| -> Result<(), String> {
+                let compound = match e {
+                    Antecedent::And(..) | Antecedent::Or(..) => true,
+                    Antecedent::Not(inner) => !matches!(**inner, Antecedent::Is(_)),
+                    Antecedent::Is(_) => false,
+                };
+                if compound {
+                    out.push('(');
+                    lower_antecedent(e, pending, rb, out)?;
+                    out.push(')');
+                    Ok(())
+                } else {
+                    lower_antecedent(e, pending, rb, out)
+                }
+            };
+            operand(l, out)?;
+            out.push_str(if op_is_and { " and " } else { " or " });
+            operand(r, out)?;
+            Ok(())
+        }
+    }
+}
