@@ -141,7 +141,10 @@ pub struct Defuzzify {
 }
 
 /// `DEFAULT := value`, `DEFAULT := NC` or `DEFAULT := value | NC`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+///
+/// Equality treats two NaN values as equal: `DEFAULT := nan` says the same thing
+/// every time it is written.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct DefaultValue {
     /// The value used when no rule fires (NaN when none was given or `nan` was written).
     pub value: f64,
@@ -149,6 +152,14 @@ pub struct DefaultValue {
     pub keep_previous: bool,
     /// Whether a `DEFAULT` line was present at all.
     pub explicit: bool,
+}
+
+impl PartialEq for DefaultValue {
+    fn eq(&self, other: &Self) -> bool {
+        let same_value =
+            self.value == other.value || (self.value.is_nan() && other.value.is_nan());
+        same_value && self.keep_previous == other.keep_previous && self.explicit == other.explicit
+    }
 }
 
 impl Default for DefaultValue {
