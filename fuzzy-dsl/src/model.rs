@@ -108,6 +108,9 @@ pub struct Variable {
     pub ty: String,
     /// `RANGE := (lo .. hi)`, from the declaration or the (DE)FUZZIFY block.
     pub range: Option<(f64, f64)>,
+    /// Span of the `RANGE` statement, if any (for diagnostics).
+    #[serde(default)]
+    pub range_span: Option<Span>,
     /// Terms in declaration order.
     pub terms: Vec<Term>,
     /// fuzzylite `ENABLED : FALSE` disables a variable; default `true`.

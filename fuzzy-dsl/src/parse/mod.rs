@@ -1,13 +1,255 @@
 //! FCL text → [`crate::model`]: the pest grammar in `fcl.pest` and the lowering.
+//!
+//! A file is parsed whole first. When that fails, it is parsed again one statement
+//! at a time: each failing statement yields one diagnostic, the parser skips to the
+//! next line that starts a statement, and goes on, so that a file's syntax errors
+//! come out together. Either way the statements are lowered ([`lower`]) and put
+//! together into blocks ([`assemble`]), which also reports a missing `END_*` or a
+//! statement in the wrong block in words.
+
+mod assemble;
+pub mod grammar;
+mod lower;
+mod names;
+mod syntax;
+mod trivia;
 
 use crate::diag::Diagnostic;
-use crate::model::{FclFile, Span};
+use crate::model::{FclFile, Span, Term};
+use assemble::Assembler;
+use grammar::{FclParser, Rule};
+use lower::{Lower, Stmt};
+use pest::Parser;
+use trivia::Trivia;
 
 /// Parses FCL source into the typed model. Syntax errors come back as diagnostics.
+///
+/// When the file has errors, the (partial) model is validated as well and the
+/// result holds every error and warning found, in source order.
 pub fn parse(src: &str) -> Result<FclFile, Vec<Diagnostic>> {
-    let _ = src;
-    Err(vec![Diagnostic::error(
-        "the FCL parser is not built yet",
-        Span::new(0, 0),
-    )])
+    let trivia = trivia::scan(src);
+    let mut diags: Vec<Diagnostic> = trivia.unclosed.iter().cloned().collect();
+    let mut asm = Assembler::new(src);
+
+    let whole = if trivia.unclosed.is_none() {
+        Some(FclParser::parse(Rule::file, src))
+    } else {
+        None
+    };
+    let mut fast_error = None;
+    match whole {
+        Some(Ok(mut pairs)) => {
+            let mut lower = Lower {
+                base: 0,
+                diags: Vec::new(),
+            };
+            let mut stmts = Vec::new();
+            if let Some(p) = pairs.next() {
+                lower.walk(p, &mut stmts);
+            }
+            diags.append(&mut lower.diags);
+            for s in stmts {
+                asm.push(s);
+            }
+        }
+        Some(Err(e)) => {
+            fast_error = Some(e);
+            recover(src, &trivia, &mut asm, &mut diags);
+        }
+        None => recover(src, &trivia, &mut asm, &mut diags),
+    }
+
+    let eof = trivia.token_end_before(src, src.len());
+    let (mut file, mut structural, poisoned) =
+        asm.finish(Span::new(eof, eof), trivia.unclosed.is_some());
+    diags.append(&mut structural);
+    if diags.is_empty() {
+        if let Some(e) = fast_error {
+            // The statement-wise pass found nothing: report pest's own finding.
+            let cx = syntax::Context {
+                src,
+                trivia: &trivia,
+                base: 0,
+                statements: assemble::ALL_STATEMENTS,
+            };
+            diags.push(syntax::diagnose(&e, &cx));
+        }
+    }
+
+    let option_spans: Vec<Span> = file
+        .blocks
+        .iter()
+        .flat_map(|b| b.options.iter().map(|o| o.span))
+        .collect();
+    file.comments = trivia
+        .comments
+        .into_iter()
+        .filter(|c| !option_spans.iter().any(|o| within(c.span, *o)))
+        .collect();
+
+    if diags.is_empty() {
+        return Ok(file);
+    }
+    let semantic = crate::validate::validate(&file);
+    diags.extend(
+        semantic
+            .into_iter()
+            .filter(|d| !poisoned.iter().any(|p| within(d.span, *p))),
+    );
+    diags.sort_by_key(|d| d.span.start);
+    Err(diags)
+}
+
+fn within(inner: Span, outer: Span) -> bool {
+    outer.start <= inner.start && inner.end <= outer.end
+}
+
+/// The statement-wise pass: parse, lower and assemble one statement at a time.
+fn recover(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diagnostic>) {
+    let mut pos = trivia.skip(src, 0);
+    while pos < src.len() {
+        match FclParser::parse(Rule::statement, &src[pos..]) {
+            Ok(mut pairs) => {
+                let Some(p) = pairs.next() else { break };
+                let end = pos + p.as_span().end();
+                let mut lower = Lower {
+                    base: pos,
+                    diags: Vec::new(),
+                };
+                let mut stmts = Vec::new();
+                lower.walk(p, &mut stmts);
+                diags.append(&mut lower.diags);
+                for s in stmts {
+                    asm.push(s);
+                }
+                pos = end.max(pos + 1);
+            }
+            Err(e) => {
+                let cx = syntax::Context {
+                    src,
+                    trivia,
+                    base: pos,
+                    statements: asm.expected_here(),
+                };
+                let d = syntax::diagnose(&e, &cx);
+                let err_pos = d.span.start.max(pos);
+                diags.push(d);
+                let next = resync(src, trivia, err_pos, asm.in_var_section()).max(pos + 1);
+                placeholder(src, pos, next, asm);
+                pos = next;
+            }
+        }
+        pos = trivia.skip(src, pos);
+    }
+}
+
+/// Keeps the name a failed statement would have defined, so that its uses do not
+/// raise "undefined" errors as well.
+fn placeholder(src: &str, start: usize, end: usize, asm: &mut Assembler) {
+    let text = &src[start..end.min(src.len())];
+    let mut words = text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'));
+    let Some(first) = words.next() else { return };
+    let span = Span::new(start, start + text.trim_end().len());
+    if first.eq_ignore_ascii_case("TERM") {
+        let Some(name) = words.find(|w| !w.is_empty()) else {
+            return;
+        };
+        if asm.in_term_section() {
+            asm.push(Stmt::Term {
+                term: Term {
+                    name: name.to_string(),
+                    span,
+                    mf: crate::model::Membership::Points(Vec::new()),
+                    height: 1.0,
+                },
+                poisoned: true,
+            });
+        }
+    } else if asm.in_var_section()
+        && first.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+    {
+        asm.poisoned.push(span);
+        asm.push(Stmt::VarDecl {
+            names: vec![(first.to_string(), Span::new(start, start + first.len()))],
+            ty: "REAL".to_string(),
+            span,
+        });
+    }
+}
+
+/// Words that start a statement when they begin a line.
+const STARTERS: &[&str] = &[
+    "FUNCTION_BLOCK",
+    "END_FUNCTION_BLOCK",
+    "VAR_INPUT",
+    "VAR_OUTPUT",
+    "VAR",
+    "END_VAR",
+    "FUZZIFY",
+    "END_FUZZIFY",
+    "DEFUZZIFY",
+    "END_DEFUZZIFY",
+    "RULEBLOCK",
+    "END_RULEBLOCK",
+    "OPTION",
+    "OPTIONS",
+    "TERM",
+    "RANGE",
+    "METHOD",
+    "DEFAULT",
+    "ACCU",
+    "ACT",
+    "ENABLED",
+    "LOCK",
+    "RULE",
+];
+
+/// Where to try the next statement after an error at `from`: after a `;` later on
+/// the same line, else the first later line that starts with a statement.
+fn resync(src: &str, trivia: &Trivia, from: usize, in_var: bool) -> usize {
+    let line_end = src[from..].find('\n').map_or(src.len(), |i| from + i);
+    let mut i = from;
+    while let Some(k) = src[i..line_end].find(';') {
+        let after = i + k + 1;
+        if !trivia.in_comment(i + k) {
+            let p = trivia.skip(src, after);
+            if starts_statement(src, p, in_var) {
+                return p;
+            }
+        }
+        i = after;
+    }
+    let mut line_start = line_end + 1;
+    while line_start < src.len() {
+        let mut p = line_start;
+        if trivia.in_comment(p) {
+            let i = trivia.comments.partition_point(|c| c.span.start <= p);
+            p = trivia.comments[i - 1].span.end;
+        }
+        let p = trivia.skip(src, p);
+        if p >= src.len() {
+            return src.len();
+        }
+        if starts_statement(src, p, in_var) {
+            return p;
+        }
+        line_start = src[p..].find('\n').map_or(src.len(), |i| p + i + 1);
+    }
+    src.len()
+}
+
+fn starts_statement(src: &str, p: usize, in_var: bool) -> bool {
+    let Some(tok) = syntax::token_at(src, p) else {
+        return false;
+    };
+    let rest = src[p + tok.len()..].trim_start();
+    if STARTERS.iter().any(|k| k.eq_ignore_ascii_case(tok)) {
+        return true;
+    }
+    if tok.eq_ignore_ascii_case("AND") || tok.eq_ignore_ascii_case("OR") {
+        return rest.starts_with(':');
+    }
+    in_var
+        && tok.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+        && (rest.starts_with(':') || rest.starts_with(','))
 }

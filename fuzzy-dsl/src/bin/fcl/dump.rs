@@ -1,18 +1,50 @@
-//! `fcl dump`: Print the typed model of an FCL file as JSON.
+//! `fcl dump --json FILE`: the typed model of an FCL file as JSON.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Arguments of `fcl dump`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Arguments (not defined yet).
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    rest: Vec<String>,
+    /// Print the model as JSON (the only format so far).
+    #[arg(long)]
+    json: bool,
+    /// The FCL file.
+    file: PathBuf,
 }
 
-/// Runs the command.
+/// Parses and validates the file, then prints the model as pretty JSON on stdout.
+/// Diagnostics go to stderr; exit 1 when the file has errors.
 pub fn run(args: Args) -> ExitCode {
-    let _ = args.rest;
-    eprintln!("fcl dump: not available yet");
-    ExitCode::from(2)
+    if !args.json {
+        eprintln!("fcl dump: say which format: --json");
+        return ExitCode::from(2);
+    }
+    let name = args.file.display().to_string();
+    let src = match std::fs::read_to_string(&args.file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("{name}: error: cannot read file: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    match fuzzy_dsl::load(&src) {
+        Ok((file, warnings)) => {
+            eprint!("{}", fuzzy_dsl::diag::render_all(&warnings, &src, &name));
+            match serde_json::to_string_pretty(&file) {
+                Ok(json) => {
+                    println!("{json}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("{name}: error: cannot serialise the model: {e}");
+                    ExitCode::FAILURE
+                }
+            }
+        }
+        Err(diags) => {
+            eprint!("{}", fuzzy_dsl::diag::render_all(&diags, &src, &name));
+            ExitCode::FAILURE
+        }
+    }
 }

@@ -1,0 +1,869 @@
+//! pest pairs → [`Stmt`]s: one statement of the file, with names resolved.
+//!
+//! Lowering never fails: a problem becomes a diagnostic, and the statement is
+//! still produced (marked `poisoned` where a value had to be made up) so that
+//! later statements and the validator see as much of the file as possible.
+
+use super::grammar::Rule as R;
+use super::names::{self, did_you_mean};
+use crate::diag::Diagnostic;
+use crate::model::{
+    Activation, Antecedent, BinOp, Conclusion, DefaultValue, DefuzzMethod, FnExpr, Hedge,
+    Membership, OptionBlock, Proposition, Rule, SNorm, Span, TNorm, Term, VarKind,
+};
+use pest::iterators::Pair;
+
+type P<'i> = Pair<'i, R>;
+
+/// One lowered statement.
+#[derive(Debug)]
+pub(crate) enum Stmt {
+    FbBegin {
+        name: String,
+        span: Span,
+    },
+    FbEnd(Span),
+    VarBegin(VarKind, Span),
+    EndVar(Span),
+    FuzzifyBegin {
+        var: String,
+        var_span: Span,
+        span: Span,
+    },
+    EndFuzzify(Span),
+    DefuzzifyBegin {
+        var: String,
+        var_span: Span,
+        span: Span,
+    },
+    EndDefuzzify(Span),
+    RuleBlockBegin {
+        name: String,
+        span: Span,
+    },
+    EndRuleBlock(Span),
+    Options(OptionBlock),
+    VarDecl {
+        names: Vec<(String, Span)>,
+        ty: String,
+        span: Span,
+    },
+    Term {
+        term: Term,
+        poisoned: bool,
+    },
+    Range {
+        lo: f64,
+        hi: f64,
+        span: Span,
+    },
+    Method(Option<DefuzzMethod>, Span),
+    Default(DefaultValue, Span),
+    Accu(Option<SNorm>, Span),
+    Act(Option<Activation>, Span),
+    And(Option<TNorm>, Span),
+    Or(Option<SNorm>, Span),
+    Enabled(bool, Span),
+    Lock {
+        previous: bool,
+        range: bool,
+        span: Span,
+    },
+    Rule(Rule),
+}
+
+impl Stmt {
+    /// The keyword that starts the statement, for messages.
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            Stmt::FbBegin { .. } => "FUNCTION_BLOCK",
+            Stmt::FbEnd(_) => "END_FUNCTION_BLOCK",
+            Stmt::VarBegin(VarKind::Input, _) => "VAR_INPUT",
+            Stmt::VarBegin(VarKind::Output, _) => "VAR_OUTPUT",
+            Stmt::VarBegin(VarKind::Local, _) => "VAR",
+            Stmt::EndVar(_) => "END_VAR",
+            Stmt::FuzzifyBegin { .. } => "FUZZIFY",
+            Stmt::EndFuzzify(_) => "END_FUZZIFY",
+            Stmt::DefuzzifyBegin { .. } => "DEFUZZIFY",
+            Stmt::EndDefuzzify(_) => "END_DEFUZZIFY",
+            Stmt::RuleBlockBegin { .. } => "RULEBLOCK",
+            Stmt::EndRuleBlock(_) => "END_RULEBLOCK",
+            Stmt::Options(_) => "OPTION",
+            Stmt::VarDecl { .. } => "a variable declaration",
+            Stmt::Term { .. } => "TERM",
+            Stmt::Range { .. } => "RANGE",
+            Stmt::Method(..) => "METHOD",
+            Stmt::Default(..) => "DEFAULT",
+            Stmt::Accu(..) => "ACCU",
+            Stmt::Act(..) => "ACT",
+            Stmt::And(..) => "AND",
+            Stmt::Or(..) => "OR",
+            Stmt::Enabled(..) => "ENABLED",
+            Stmt::Lock { .. } => "LOCK",
+            Stmt::Rule(_) => "RULE",
+        }
+    }
+
+    /// Where the statement is.
+    pub fn span(&self) -> Span {
+        match self {
+            Stmt::FbBegin { span, .. }
+            | Stmt::FuzzifyBegin { span, .. }
+            | Stmt::DefuzzifyBegin { span, .. }
+            | Stmt::RuleBlockBegin { span, .. }
+            | Stmt::VarDecl { span, .. }
+            | Stmt::Range { span, .. }
+            | Stmt::Lock { span, .. } => *span,
+            Stmt::FbEnd(s)
+            | Stmt::VarBegin(_, s)
+            | Stmt::EndVar(s)
+            | Stmt::EndFuzzify(s)
+            | Stmt::EndDefuzzify(s)
+            | Stmt::EndRuleBlock(s)
+            | Stmt::Method(_, s)
+            | Stmt::Default(_, s)
+            | Stmt::Accu(_, s)
+            | Stmt::Act(_, s)
+            | Stmt::And(_, s)
+            | Stmt::Or(_, s)
+            | Stmt::Enabled(_, s) => *s,
+            Stmt::Options(o) => o.span,
+            Stmt::Term { term, .. } => term.span,
+            Stmt::Rule(r) => r.span,
+        }
+    }
+}
+
+/// Lowering state: where the text sits in the file, and the diagnostics so far.
+pub(crate) struct Lower {
+    /// Byte offset of the parsed text within the file.
+    pub base: usize,
+    /// Problems found while lowering.
+    pub diags: Vec<Diagnostic>,
+}
+
+impl Lower {
+    fn span(&self, p: &P) -> Span {
+        let s = p.as_span();
+        Span::new(self.base + s.start(), self.base + s.end())
+    }
+
+    fn err(&mut self, msg: impl Into<String>, span: Span) {
+        self.diags.push(Diagnostic::error(msg, span));
+    }
+
+    /// Lowers every statement under `p` (a whole `file`, a block, or one `statement`).
+    pub fn walk(&mut self, p: P, out: &mut Vec<Stmt>) {
+        match p.as_rule() {
+            R::file
+            | R::function_block
+            | R::var_block
+            | R::fuzzify_block
+            | R::defuzzify_block
+            | R::rule_block
+            | R::statement => {
+                for c in p.into_inner() {
+                    self.walk(c, out);
+                }
+            }
+            R::EOI => {}
+            _ => {
+                if let Some(s) = self.statement(p) {
+                    out.push(s);
+                }
+            }
+        }
+    }
+
+    fn statement(&mut self, p: P) -> Option<Stmt> {
+        let span = self.span(&p);
+        let rule = p.as_rule();
+        let mut inner = p.into_inner();
+        Some(match rule {
+            R::fb_begin => {
+                inner.next();
+                let name = inner
+                    .next()
+                    .map(|n| n.as_str().to_string())
+                    .unwrap_or_default();
+                Stmt::FbBegin { name, span }
+            }
+            R::fb_end => Stmt::FbEnd(span),
+            R::var_begin => {
+                let kind = match inner.next()?.as_rule() {
+                    R::k_var_input => VarKind::Input,
+                    R::k_var_output => VarKind::Output,
+                    _ => VarKind::Local,
+                };
+                Stmt::VarBegin(kind, span)
+            }
+            R::end_var => Stmt::EndVar(span),
+            R::fuzzify_begin | R::defuzzify_begin => {
+                inner.next();
+                let n = inner.next()?;
+                let (var, var_span) = (n.as_str().to_string(), self.span(&n));
+                if rule == R::fuzzify_begin {
+                    Stmt::FuzzifyBegin {
+                        var,
+                        var_span,
+                        span,
+                    }
+                } else {
+                    Stmt::DefuzzifyBegin {
+                        var,
+                        var_span,
+                        span,
+                    }
+                }
+            }
+            R::end_fuzzify => Stmt::EndFuzzify(span),
+            R::end_defuzzify => Stmt::EndDefuzzify(span),
+            R::ruleblock_begin => {
+                inner.next();
+                let name = inner
+                    .next()
+                    .map(|n| n.as_str().to_string())
+                    .unwrap_or_default();
+                Stmt::RuleBlockBegin { name, span }
+            }
+            R::end_ruleblock => Stmt::EndRuleBlock(span),
+            R::option_block => {
+                inner.next();
+                let body = inner.next().map_or("", |b| b.as_str()).trim().to_string();
+                Stmt::Options(OptionBlock { body, span })
+            }
+            R::var_decl => self.var_decl(inner, span),
+            R::term_def => self.term(inner, span),
+            R::range_def => {
+                let nums: Vec<f64> = inner
+                    .filter(|c| c.as_rule() == R::number)
+                    .map(|c| number(&c))
+                    .collect();
+                Stmt::Range {
+                    lo: nums[0],
+                    hi: nums[1],
+                    span,
+                }
+            }
+            R::method_def => {
+                let n = nth_name(inner)?;
+                Stmt::Method(
+                    self.named(&n, names::METHODS, "defuzzification method"),
+                    span,
+                )
+            }
+            R::default_def => Stmt::Default(self.default_value(inner), span),
+            R::accu_def => {
+                let n = nth_name(inner)?;
+                Stmt::Accu(self.named(&n, names::SNORMS, "accumulation (S-norm)"), span)
+            }
+            R::act_def => {
+                let n = nth_name(inner)?;
+                Stmt::Act(
+                    self.named(&n, names::ACTIVATIONS, "activation method"),
+                    span,
+                )
+            }
+            R::and_def => {
+                let n = nth_name(inner)?;
+                Stmt::And(self.named(&n, names::TNORMS, "AND operator (T-norm)"), span)
+            }
+            R::or_def => {
+                let n = nth_name(inner)?;
+                Stmt::Or(self.named(&n, names::SNORMS, "OR operator (S-norm)"), span)
+            }
+            R::enabled_def => {
+                let n = nth_name(inner)?;
+                let on = match n.as_str().to_ascii_uppercase().as_str() {
+                    "TRUE" => true,
+                    "FALSE" => false,
+                    _ => {
+                        let s = self.span(&n);
+                        self.err(
+                            format!("ENABLED takes TRUE or FALSE, found `{}`", n.as_str()),
+                            s,
+                        );
+                        true
+                    }
+                };
+                Stmt::Enabled(on, span)
+            }
+            R::lock_def => {
+                let (mut previous, mut range) = (false, false);
+                for n in inner.filter(|c| c.as_rule() == R::name) {
+                    match n.as_str().to_ascii_uppercase().as_str() {
+                        "PREVIOUS" => previous = true,
+                        "RANGE" => range = true,
+                        other => {
+                            let s = self.span(&n);
+                            self.err(
+                                format!(
+                                    "LOCK takes PREVIOUS, RANGE or PREVIOUS | RANGE, found `{other}`"
+                                ),
+                                s,
+                            );
+                        }
+                    }
+                }
+                Stmt::Lock {
+                    previous,
+                    range,
+                    span,
+                }
+            }
+            R::rule_def => Stmt::Rule(self.rule(inner, span)),
+            _ => return None,
+        })
+    }
+
+    fn named<T: Copy>(&mut self, n: &P, table: &[(&'static str, T)], what: &str) -> Option<T> {
+        let word = n.as_str();
+        if word.eq_ignore_ascii_case("NONE") {
+            return None;
+        }
+        let found = names::lookup(table, word);
+        if found.is_none() {
+            let all = names::names(table);
+            let hint = did_you_mean(word, &all);
+            let msg = if hint.is_empty() {
+                format!(
+                    "unknown {what} `{word}`; expected one of {}",
+                    all.join(", ")
+                )
+            } else {
+                format!("unknown {what} `{word}`{hint}")
+            };
+            let s = self.span(n);
+            self.err(msg, s);
+        }
+        found
+    }
+
+    fn var_decl(&mut self, inner: pest::iterators::Pairs<R>, span: Span) -> Stmt {
+        let mut names_ = Vec::new();
+        let mut ty = String::new();
+        for c in inner {
+            match c.as_rule() {
+                R::var_names => {
+                    for n in c.into_inner() {
+                        names_.push((n.as_str().to_string(), self.span(&n)));
+                    }
+                }
+                R::type_name => {
+                    ty = c.as_str().to_ascii_uppercase();
+                    if !names::TYPES.contains(&ty.as_str()) {
+                        let hint = did_you_mean(c.as_str(), names::TYPES);
+                        let s = self.span(&c);
+                        self.err(format!("unknown type `{}`{hint}", c.as_str()), s);
+                    }
+                }
+                _ => {}
+            }
+        }
+        Stmt::VarDecl {
+            names: names_,
+            ty,
+            span,
+        }
+    }
+
+    fn default_value(&mut self, inner: pest::iterators::Pairs<R>) -> DefaultValue {
+        let mut d = DefaultValue {
+            value: f64::NAN,
+            keep_previous: false,
+            explicit: true,
+        };
+        if let Some(v) = inner.into_iter().find(|c| c.as_rule() == R::default_value) {
+            for c in v.into_inner() {
+                match c.as_rule() {
+                    R::number => d.value = number(&c),
+                    R::nc => d.keep_previous = true,
+                    _ => {}
+                }
+            }
+        }
+        d
+    }
+
+    // ------------------------------------------------------------------ terms
+
+    fn term(&mut self, inner: pest::iterators::Pairs<R>, span: Span) -> Stmt {
+        let mut name = String::new();
+        let mut mf = Membership::Points(Vec::new());
+        let mut height = 1.0;
+        let mut poisoned = true;
+        for c in inner {
+            match c.as_rule() {
+                R::ident => name = c.as_str().to_string(),
+                R::membership => {
+                    if let Some(inner) = c.into_inner().next() {
+                        if let Some((m, h)) = self.membership(inner) {
+                            mf = m;
+                            height = h;
+                            poisoned = false;
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        Stmt::Term {
+            term: Term {
+                name,
+                span,
+                mf,
+                height,
+            },
+            poisoned,
+        }
+    }
+
+    fn membership(&mut self, p: P) -> Option<(Membership, f64)> {
+        match p.as_rule() {
+            R::points => Some((Membership::Points(self.points(p)?), 1.0)),
+            R::singletons => {
+                let pts = p.into_inner().find(|c| c.as_rule() == R::points)?;
+                Some((Membership::Singletons(self.points(pts)?), 1.0))
+            }
+            R::singleton => Some((Membership::Singleton(number(&p.into_inner().next()?)), 1.0)),
+            R::function_mf => {
+                let e = p.into_inner().find(|c| c.as_rule() == R::fn_expr)?;
+                let text = e.as_str().trim().to_string();
+                let expr = self.expr(e)?;
+                Some((Membership::Function { text, expr }, 1.0))
+            }
+            R::shape => self.shape(p),
+            _ => None,
+        }
+    }
+
+    /// Numeric parameters; a variable parameter (jFuzzyLogic) is an error.
+    fn params(&mut self, ps: Vec<P>) -> Option<Vec<f64>> {
+        let mut out = Vec::with_capacity(ps.len());
+        let mut ok = true;
+        for p in ps {
+            let v = p.into_inner().next()?;
+            if v.as_rule() == R::number {
+                out.push(number(&v));
+            } else {
+                let s = self.span(&v);
+                self.err(
+                    format!(
+                        "membership function parameters must be numbers, found the name `{}` \
+                         (jFuzzyLogic's variable parameters are not supported)",
+                        v.as_str()
+                    ),
+                    s,
+                );
+                ok = false;
+            }
+        }
+        ok.then_some(out)
+    }
+
+    fn points(&mut self, p: P) -> Option<Vec<(f64, f64)>> {
+        let mut out = Vec::new();
+        let mut ok = true;
+        for pt in p.into_inner().filter(|c| c.as_rule() == R::point) {
+            let ps: Vec<P> = pt
+                .into_inner()
+                .filter(|c| c.as_rule() == R::param)
+                .collect();
+            match self.params(ps) {
+                Some(v) if v.len() == 2 => out.push((v[0], v[1])),
+                _ => ok = false,
+            }
+        }
+        ok.then_some(out)
+    }
+
+    fn shape(&mut self, p: P) -> Option<(Membership, f64)> {
+        let mut inner = p.into_inner();
+        let name_pair = inner.next()?;
+        let name = name_pair.as_str();
+        let name_span = self.span(&name_pair);
+        let params = self.params(inner.collect())?;
+        let n = params.len();
+        match name {
+            "Discrete" => {
+                if n < 2 {
+                    self.err(
+                        format!("`Discrete` takes pairs `x y …` and an optional height, found {n} number{}", plural(n)),
+                        name_span,
+                    );
+                    return None;
+                }
+                let h = if n % 2 == 1 { params[n - 1] } else { 1.0 };
+                let pairs = params.chunks_exact(2).map(|c| (c[0], c[1])).collect();
+                return Some((Membership::Discrete(pairs), h));
+            }
+            "Linear" => return Some((Membership::Linear(params), 1.0)),
+            _ => {}
+        }
+        let Some(shape) = names::shape(name) else {
+            let hint = did_you_mean(name, &names::all_shape_names());
+            let mut d = Diagnostic::error(
+                format!("unknown membership function `{name}`{hint}"),
+                name_span,
+            );
+            if let Some(s) = names::SHAPES
+                .iter()
+                .find(|s| s.fuzzylite && s.name.eq_ignore_ascii_case(name))
+            {
+                d = d.with_note(format!(
+                    "fuzzylite names are case-sensitive: write `{}`",
+                    s.name
+                ));
+            }
+            self.diags.push(d);
+            return None;
+        };
+        let with_height = shape.fuzzylite && shape.name != "Constant";
+        if n == shape.arity {
+            Some(((shape.build)(&params), 1.0))
+        } else if with_height && n == shape.arity + 1 {
+            Some(((shape.build)(&params[..shape.arity]), params[n - 1]))
+        } else {
+            let a = shape.arity;
+            let msg = if with_height {
+                format!(
+                    "`{}` takes {a} parameters ({}) and an optional height, found {n}",
+                    shape.name, shape.params
+                )
+            } else {
+                format!(
+                    "`{}` takes {a} parameter{} ({}), found {n}",
+                    shape.name,
+                    plural(a),
+                    shape.params
+                )
+            };
+            self.err(msg, name_span);
+            None
+        }
+    }
+
+    // ------------------------------------------------------------------ expressions
+
+    fn expr(&mut self, p: P) -> Option<FnExpr> {
+        match p.as_rule() {
+            R::fn_expr | R::fn_product => {
+                let mut inner = p.into_inner();
+                let mut acc = self.expr(inner.next()?)?;
+                while let Some(op) = inner.next() {
+                    let rhs = self.expr(inner.next()?)?;
+                    let op = match op.as_str() {
+                        "+" => BinOp::Add,
+                        "-" => BinOp::Sub,
+                        "*" => BinOp::Mul,
+                        "/" => BinOp::Div,
+                        _ => BinOp::Rem,
+                    };
+                    acc = FnExpr::Binary(op, Box::new(acc), Box::new(rhs));
+                }
+                Some(acc)
+            }
+            R::fn_unary => {
+                let mut negs = 0;
+                let mut value = None;
+                for c in p.into_inner() {
+                    if c.as_rule() == R::fn_neg {
+                        negs += 1;
+                    } else {
+                        value = self.expr(c);
+                    }
+                }
+                let mut v = value?;
+                for _ in 0..negs {
+                    v = FnExpr::Neg(Box::new(v));
+                }
+                Some(v)
+            }
+            R::fn_power => {
+                let mut inner = p.into_inner();
+                let base = self.expr(inner.next()?)?;
+                match (inner.next(), inner.next()) {
+                    (Some(_), Some(e)) => {
+                        let exp = self.expr(e)?;
+                        Some(FnExpr::Binary(BinOp::Pow, Box::new(base), Box::new(exp)))
+                    }
+                    _ => Some(base),
+                }
+            }
+            R::fn_atom => {
+                let c = p
+                    .into_inner()
+                    .find(|c| !matches!(c.as_rule(), R::lparen | R::rparen))?;
+                self.expr(c)
+            }
+            R::fn_number => Some(FnExpr::Number(p.as_str().parse().unwrap_or(f64::NAN))),
+            R::fn_var => Some(FnExpr::Var(p.as_str().to_string())),
+            R::fn_call => {
+                let span = self.span(&p);
+                let mut inner = p.into_inner();
+                let name = inner.next()?;
+                let mut args = Vec::new();
+                let mut ok = true;
+                for a in inner.filter(|c| c.as_rule() == R::fn_expr) {
+                    match self.expr(a) {
+                        Some(e) => args.push(e),
+                        None => ok = false,
+                    }
+                }
+                let canonical = self.function_name(&name, args.len(), span)?;
+                ok.then_some(FnExpr::Call(canonical, args))
+            }
+            _ => None,
+        }
+    }
+
+    /// The canonical (lower-case) function name. `LOG` (jFuzzyLogic) is `log10`,
+    /// `log` (fuzzylite, case-sensitive) is the natural logarithm `ln`; `fabs` is `abs`.
+    fn function_name(&mut self, name: &P, argc: usize, span: Span) -> Option<String> {
+        let written = name.as_str();
+        let lower = written.to_ascii_lowercase();
+        let canonical = match lower.as_str() {
+            "log" if written == "log" => "ln",
+            "log" => "log10",
+            "fabs" => "abs",
+            other => other,
+        };
+        let Some(&(_, arity)) = names::FUNCTIONS.iter().find(|(n, _)| *n == lower) else {
+            let all: Vec<&str> = names::FUNCTIONS.iter().map(|(n, _)| *n).collect();
+            let hint = did_you_mean(written, &all);
+            let s = self.span(name);
+            self.err(format!("unknown function `{written}`{hint}"), s);
+            return None;
+        };
+        if argc != arity {
+            self.err(
+                format!(
+                    "`{written}` takes {arity} argument{}, found {argc}",
+                    plural(arity)
+                ),
+                span,
+            );
+            return None;
+        }
+        Some(canonical.to_string())
+    }
+
+    // ------------------------------------------------------------------ rules
+
+    fn rule(&mut self, inner: pest::iterators::Pairs<R>, span: Span) -> Rule {
+        let mut label = None;
+        let mut antecedent = None;
+        let mut conclusions = Vec::new();
+        for c in inner {
+            match c.as_rule() {
+                R::rule_label => label = Some(c.as_str().to_string()),
+                R::condition => antecedent = self.condition(c),
+                R::conclusions => {
+                    for k in c.into_inner().filter(|k| k.as_rule() == R::conclusion) {
+                        if let Some(k) = self.conclusion(k) {
+                            conclusions.push(k);
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        // A lone WITH after the last conclusion weighs the whole rule (jFuzzyLogic,
+        // fuzzylite); WITH after earlier conclusions makes every WITH per conclusion (IEC).
+        let mut weight = None;
+        let per_conclusion = conclusions
+            .iter()
+            .rev()
+            .skip(1)
+            .any(|k: &Conclusion| k.weight.is_some());
+        if !per_conclusion {
+            if let Some(last) = conclusions.last_mut() {
+                weight = last.weight.take();
+            }
+        }
+        Rule {
+            label,
+            span,
+            antecedent: antecedent.unwrap_or_else(|| {
+                Antecedent::Is(Proposition {
+                    var: String::new(),
+                    var_span: span,
+                    negated: false,
+                    hedges: Vec::new(),
+                    term: String::new(),
+                    term_span: span,
+                })
+            }),
+            conclusions,
+            weight,
+        }
+    }
+
+    fn condition(&mut self, p: P) -> Option<Antecedent> {
+        match p.as_rule() {
+            R::condition | R::conjunction => {
+                let or = p.as_rule() == R::condition;
+                let mut acc: Option<Antecedent> = None;
+                for c in p.into_inner() {
+                    if matches!(c.as_rule(), R::k_or | R::k_and) {
+                        continue;
+                    }
+                    let rhs = self.condition(c)?;
+                    acc = Some(match acc {
+                        None => rhs,
+                        Some(lhs) if or => Antecedent::Or(Box::new(lhs), Box::new(rhs)),
+                        Some(lhs) => Antecedent::And(Box::new(lhs), Box::new(rhs)),
+                    });
+                }
+                acc
+            }
+            R::negation => {
+                let mut inner = p.into_inner();
+                let first = inner.next()?;
+                if first.as_rule() == R::k_not {
+                    let e = self.condition(inner.next()?)?;
+                    Some(Antecedent::Not(Box::new(e)))
+                } else {
+                    self.condition(first)
+                }
+            }
+            R::primary => {
+                let c = p
+                    .into_inner()
+                    .find(|c| !matches!(c.as_rule(), R::lparen | R::rparen))?;
+                self.condition(c)
+            }
+            R::proposition => {
+                let mut inner = p.into_inner();
+                let var = inner.next()?;
+                let words = inner.find(|c| c.as_rule() == R::words)?;
+                let (negated, hedges, term, term_span) = self.words(words, true)?;
+                Some(Antecedent::Is(Proposition {
+                    var: var.as_str().to_string(),
+                    var_span: self.span(&var),
+                    negated,
+                    hedges,
+                    term,
+                    term_span,
+                }))
+            }
+            _ => None,
+        }
+    }
+
+    fn conclusion(&mut self, p: P) -> Option<Conclusion> {
+        let mut inner = p.into_inner();
+        let var = inner.next()?;
+        let mut out = None;
+        let mut weight = None;
+        for c in inner {
+            match c.as_rule() {
+                R::words => {
+                    let ws = self.span(&c);
+                    let (negated, hedges, term, term_span) = self.words(c, false)?;
+                    if negated {
+                        self.err(
+                            "a conclusion cannot be negated: NOT belongs in the IF part",
+                            ws,
+                        );
+                    }
+                    out = Some((hedges, term, term_span));
+                }
+                R::number => weight = Some(number(&c)),
+                _ => {}
+            }
+        }
+        let (hedges, term, term_span) = out?;
+        Some(Conclusion {
+            var: var.as_str().to_string(),
+            var_span: self.span(&var),
+            hedges,
+            term,
+            term_span,
+            weight,
+        })
+    }
+
+    /// `[NOT] [hedges…] term` → (negated, hedges, term, term span).
+    fn words(&mut self, p: P, antecedent: bool) -> Option<(bool, Vec<Hedge>, String, Span)> {
+        let span = self.span(&p);
+        let words: Vec<P> = p.into_inner().collect();
+        let mut rest = &words[..];
+        let negated = rest.first().is_some_and(|w| w.as_rule() == R::word_not);
+        if negated {
+            rest = &rest[1..];
+        }
+        let Some((last, hedge_words)) = rest.split_last() else {
+            self.err(
+                "expected a term name after IS NOT",
+                Span::new(span.end, span.end),
+            );
+            return None;
+        };
+        let mut hedges = Vec::with_capacity(hedge_words.len());
+        let mut ok = true;
+        for w in hedge_words {
+            match self.hedge(w) {
+                Some(h) => hedges.push(h),
+                None => ok = false,
+            }
+        }
+        let last_span = self.span(last);
+        if last.as_rule() == R::word_not {
+            self.err(
+                "expected a term name after NOT",
+                Span::new(last_span.end, last_span.end),
+            );
+            return None;
+        }
+        if last.as_str().eq_ignore_ascii_case("any") {
+            if !antecedent {
+                self.err("`any` can only be used in the IF part of a rule", last_span);
+                return None;
+            }
+            hedges.push(Hedge::Any);
+            return ok.then(|| (negated, hedges, String::new(), last_span));
+        }
+        ok.then(|| (negated, hedges, last.as_str().to_string(), last_span))
+    }
+
+    fn hedge(&mut self, w: &P) -> Option<Hedge> {
+        if w.as_rule() == R::word_not {
+            return Some(Hedge::Not);
+        }
+        let found = names::lookup(names::HEDGES, w.as_str());
+        if found.is_none() {
+            let all = names::names(names::HEDGES);
+            let hint = did_you_mean(w.as_str(), &all);
+            let msg = if hint.is_empty() {
+                format!(
+                    "`{}` is not a hedge; after IS comes [NOT] [hedges] and one term name (hedges: {})",
+                    w.as_str(),
+                    all.join(", ")
+                )
+            } else {
+                format!("unknown hedge `{}`{hint}", w.as_str())
+            };
+            let s = self.span(w);
+            self.err(msg, s);
+        }
+        found
+    }
+}
+
+fn nth_name(inner: pest::iterators::Pairs<R>) -> Option<P> {
+    inner.into_iter().find(|c| c.as_rule() == R::name)
+}
+
+/// The value of a `number` token (the grammar guarantees the form).
+pub(crate) fn number(p: &P) -> f64 {
+    p.as_str().parse().unwrap_or(f64::NAN)
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
