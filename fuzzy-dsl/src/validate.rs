@@ -1,10 +1,699 @@
 //! Semantic checks on a parsed [`crate::model::FclFile`]: errors and warnings.
+//!
+//! Errors: an undefined variable or term, a duplicate name or rule number, a
+//! conclusion on an input, `RANGE` with lo ≥ hi, membership parameters that make
+//! no sense, a weight outside [0, 1], an output whose universe is unbounded, an
+//! empty rule block. Warnings: an unused term or input, an output no rule
+//! concludes, AND/OR that are not a De Morgan pair, a term outside its RANGE.
 
 use crate::diag::Diagnostic;
-use crate::model::FclFile;
+use crate::model::{
+    Antecedent, DefuzzMethod, FclFile, FnExpr, FunctionBlock, Membership, SNorm, Span, TNorm, Term,
+    VarKind, Variable,
+};
+use std::collections::{HashMap, HashSet};
 
-/// Every semantic error and warning in `file`.
+/// Every semantic error and warning in `file`, in source order.
 pub fn validate(file: &FclFile) -> Vec<Diagnostic> {
-    let _ = file;
-    Vec::new()
+    let mut out = Vec::new();
+    let mut names: HashSet<&str> = HashSet::new();
+    for fb in &file.blocks {
+        if !fb.name.is_empty() && !names.insert(fb.name.as_str()) {
+            out.push(Diagnostic::error(
+                format!("duplicate FUNCTION_BLOCK `{}`", fb.name),
+                fb.span,
+            ));
+        }
+        block(fb, &mut out);
+    }
+    out.sort_by_key(|d| d.span.start);
+    out
+}
+
+/// The universe an output is defuzzified over: its RANGE, or else the span of
+/// its terms as jFuzzyLogic estimates it (a Gaussian reaches mean ± 4σ, a bell
+/// centre ± 999^(1/2s)·w, a sigmoid inflection ± 9/|slope|). `None` when neither
+/// gives finite bounds (e.g. a fuzzylite Ramp or Concave with no RANGE).
+pub fn universe(v: &Variable) -> Option<(f64, f64)> {
+    if let Some((lo, hi)) = v.range {
+        return (lo.is_finite() && hi.is_finite() && lo < hi).then_some((lo, hi));
+    }
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for t in &v.terms {
+        let (a, b) = estimated_support(&t.mf)?;
+        lo = lo.min(a);
+        hi = hi.max(b);
+    }
+    (lo.is_finite() && hi.is_finite() && lo < hi).then_some((lo, hi))
+}
+
+/// Where a membership function is (practically) non-zero, as jFuzzyLogic
+/// estimates it; `None` for shapes it has no estimate for.
+fn estimated_support(mf: &Membership) -> Option<(f64, f64)> {
+    if let Some(s) = support(mf) {
+        return Some(s);
+    }
+    let around = |c: f64, d: f64| Some((c - d.abs(), c + d.abs()));
+    let hull = |a: Option<(f64, f64)>, b: Option<(f64, f64)>| {
+        let (a, b) = (a?, b?);
+        Some((a.0.min(b.0), a.1.max(b.1)))
+    };
+    match *mf {
+        Membership::Gaussian { mean, sigma } => around(mean, 4.0 * sigma),
+        Membership::GaussianProduct {
+            mean_a,
+            sigma_a,
+            mean_b,
+            sigma_b,
+        } => hull(around(mean_a, 4.0 * sigma_a), around(mean_b, 4.0 * sigma_b)),
+        Membership::Bell {
+            center,
+            width,
+            slope,
+        } => around(center, 999f64.powf(1.0 / (2.0 * slope)) * width),
+        Membership::Sigmoid { inflection, slope } => around(inflection, 9.0 / slope),
+        Membership::SigmoidDifference {
+            left,
+            rising,
+            falling,
+            right,
+        } => hull(around(left, 9.0 / rising), around(right, 9.0 / falling)),
+        _ => None,
+    }
+}
+
+/// The closed interval outside which a membership function is 0 (or, for point
+/// lists, the span of the points); `None` when it reaches infinity.
+fn support(mf: &Membership) -> Option<(f64, f64)> {
+    let span = |pts: &[(f64, f64)]| {
+        let lo = pts.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+        let hi = pts.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
+        Some((lo, hi))
+    };
+    match *mf {
+        Membership::Points(ref p) | Membership::Singletons(ref p) | Membership::Discrete(ref p) => {
+            span(p)
+        }
+        Membership::Singleton(x) => Some((x, x)),
+        Membership::Triangle { a, c, .. } => Some((a, c)),
+        Membership::Trapezoid { a, d, .. } | Membership::PiShape { a, d, .. } => Some((a, d)),
+        Membership::Rectangle { start, end } => Some((start.min(end), start.max(end))),
+        Membership::Cosine { center, width } => Some((center - width / 2.0, center + width / 2.0)),
+        _ => None,
+    }
+}
+
+/// Where a membership function is largest (a point or an interval), for the
+/// "term outside its RANGE" warning; `None` for shapes without a natural peak.
+fn core(t: &Term) -> Option<(f64, f64)> {
+    let at = |x: f64| Some((x, x));
+    let peak = |pts: &[(f64, f64)]| {
+        let m = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        let xs = pts.iter().filter(|p| p.1 == m).map(|p| p.0);
+        let lo = xs.clone().fold(f64::INFINITY, f64::min);
+        let hi = xs.fold(f64::NEG_INFINITY, f64::max);
+        (lo <= hi).then_some((lo, hi))
+    };
+    match t.mf {
+        Membership::Points(ref p) | Membership::Discrete(ref p) | Membership::Singletons(ref p) => {
+            peak(p)
+        }
+        Membership::Singleton(x) => at(x),
+        Membership::Triangle { b, .. } => at(b),
+        Membership::Trapezoid { b, c, .. } | Membership::PiShape { b, c, .. } => Some((b, c)),
+        Membership::Rectangle { start, end } => Some((start.min(end), start.max(end))),
+        Membership::Gaussian { mean, .. } => at(mean),
+        Membership::GaussianProduct { mean_a, mean_b, .. } => {
+            Some((mean_a.min(mean_b), mean_a.max(mean_b)))
+        }
+        Membership::Bell { center, .. }
+        | Membership::Cosine { center, .. }
+        | Membership::Spike { center, .. } => at(center),
+        Membership::Ramp { end, .. } | Membership::SShape { end, .. } => at(end),
+        Membership::ZShape { start, .. } | Membership::Binary { start, .. } => at(start),
+        Membership::Sigmoid { inflection, .. } => at(inflection),
+        _ => None,
+    }
+}
+
+fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
+    let mut vars: HashMap<&str, &Variable> = HashMap::new();
+    for v in &fb.variables {
+        if vars.contains_key(v.name.as_str()) {
+            out.push(Diagnostic::error(
+                format!("variable `{}` is declared twice", v.name),
+                v.span,
+            ));
+        } else {
+            vars.insert(v.name.as_str(), v);
+        }
+    }
+    let inputs = fb.inputs().count();
+    let mut used_terms: HashSet<(&str, &str)> = HashSet::new();
+    let mut used_vars: HashSet<&str> = HashSet::new();
+    let mut concluded: HashSet<&str> = HashSet::new();
+    for v in &fb.variables {
+        variable(v, &vars, inputs, &mut used_vars, out);
+    }
+
+    let mut rb_names: HashSet<&str> = HashSet::new();
+    for rb in &fb.rule_blocks {
+        if !rb.name.is_empty() && !rb_names.insert(rb.name.as_str()) {
+            out.push(Diagnostic::error(
+                format!("duplicate RULEBLOCK `{}`", rb.name),
+                rb.span,
+            ));
+        }
+        if rb.rules.is_empty() {
+            out.push(Diagnostic::error(
+                format!("{} has no rules", rule_block_name(&rb.name)),
+                rb.span,
+            ));
+        }
+        if let (Some(and), Some(or)) = (rb.and, rb.or) {
+            let dual = de_morgan(and);
+            if dual != Some(or) {
+                let advice = match dual {
+                    Some(d) => format!(" ({} goes with {})", tnorm_name(and), snorm_name(d)),
+                    None => String::new(),
+                };
+                out.push(Diagnostic::warning(
+                    format!(
+                        "AND : {} and OR : {} are not a De Morgan pair{advice}",
+                        tnorm_name(and),
+                        snorm_name(or)
+                    ),
+                    rb.span,
+                ));
+            }
+        }
+        let mut labels: HashSet<&str> = HashSet::new();
+        for rule in &rb.rules {
+            let what = rule_name(rule);
+            if let Some(l) = &rule.label {
+                if !labels.insert(l.as_str()) {
+                    out.push(Diagnostic::error(
+                        format!("duplicate rule number {l} in {}", rule_block_name(&rb.name)),
+                        rule.span,
+                    ));
+                }
+            }
+            if let Some(w) = rule.weight {
+                weight(w, &what, rule.span, out);
+            }
+            antecedent(
+                &rule.antecedent,
+                &vars,
+                &mut used_terms,
+                &mut used_vars,
+                out,
+            );
+            for c in &rule.conclusions {
+                if let Some(w) = c.weight {
+                    weight(w, &what, rule.span, out);
+                }
+                let Some(v) = vars.get(c.var.as_str()) else {
+                    out.push(undefined_variable(&c.var, c.var_span, &vars));
+                    continue;
+                };
+                if v.kind == VarKind::Input {
+                    out.push(Diagnostic::error(
+                        format!(
+                            "`{}` is an input: a conclusion must name an output or a VAR",
+                            c.var
+                        ),
+                        c.var_span,
+                    ));
+                    continue;
+                }
+                concluded.insert(v.name.as_str());
+                if v.term(&c.term).is_none() {
+                    out.push(undefined_term(v, &c.term, c.term_span));
+                } else {
+                    used_terms.insert((v.name.as_str(), c.term.as_str()));
+                }
+            }
+        }
+    }
+
+    let sugeno_inputs = fb
+        .variables
+        .iter()
+        .flat_map(|v| &v.terms)
+        .any(|t| matches!(t.mf, Membership::Linear(_)));
+    for v in &fb.variables {
+        match v.kind {
+            VarKind::Input => {
+                if !used_vars.contains(v.name.as_str()) && !sugeno_inputs {
+                    out.push(Diagnostic::warning(
+                        format!("input `{}` is never used in a rule", v.name),
+                        v.span,
+                    ));
+                }
+            }
+            VarKind::Output => {
+                if !concluded.contains(v.name.as_str()) {
+                    out.push(Diagnostic::warning(
+                        format!("no rule concludes output `{}`", v.name),
+                        v.span,
+                    ));
+                }
+            }
+            VarKind::Local => {}
+        }
+        for t in &v.terms {
+            if !used_terms.contains(&(v.name.as_str(), t.name.as_str()))
+                && used_or_concluded(v, &used_vars, &concluded)
+            {
+                out.push(Diagnostic::warning(
+                    format!("term `{}` of `{}` is never used", t.name, v.name),
+                    t.span,
+                ));
+            }
+        }
+    }
+}
+
+/// Unused-term warnings only make sense for a variable the rules talk about.
+fn used_or_concluded(v: &Variable, used: &HashSet<&str>, concluded: &HashSet<&str>) -> bool {
+    used.contains(v.name.as_str()) || concluded.contains(v.name.as_str())
+}
+
+fn rule_block_name(name: &str) -> String {
+    if name.is_empty() {
+        "the RULEBLOCK".to_string()
+    } else {
+        format!("RULEBLOCK `{name}`")
+    }
+}
+
+fn rule_name(rule: &crate::model::Rule) -> String {
+    match &rule.label {
+        Some(l) => format!("rule {l}"),
+        None => "the rule".to_string(),
+    }
+}
+
+fn weight(w: f64, what: &str, span: Span, out: &mut Vec<Diagnostic>) {
+    if !(0.0..=1.0).contains(&w) {
+        out.push(Diagnostic::error(
+            format!("{what}: weight {} is outside [0, 1]", num(w)),
+            span,
+        ));
+    }
+}
+
+fn antecedent<'m>(
+    a: &'m Antecedent,
+    vars: &HashMap<&str, &'m Variable>,
+    used_terms: &mut HashSet<(&'m str, &'m str)>,
+    used_vars: &mut HashSet<&'m str>,
+    out: &mut Vec<Diagnostic>,
+) {
+    match a {
+        Antecedent::Is(p) => {
+            let Some(v) = vars.get(p.var.as_str()) else {
+                if !p.var.is_empty() {
+                    out.push(undefined_variable(&p.var, p.var_span, vars));
+                }
+                return;
+            };
+            used_vars.insert(v.name.as_str());
+            if p.term.is_empty() && p.hedges.last() == Some(&crate::model::Hedge::Any) {
+                return;
+            }
+            if v.term(&p.term).is_none() {
+                out.push(undefined_term(v, &p.term, p.term_span));
+            } else {
+                used_terms.insert((v.name.as_str(), p.term.as_str()));
+            }
+        }
+        Antecedent::Not(x) => antecedent(x, vars, used_terms, used_vars, out),
+        Antecedent::And(x, y) | Antecedent::Or(x, y) => {
+            antecedent(x, vars, used_terms, used_vars, out);
+            antecedent(y, vars, used_terms, used_vars, out);
+        }
+    }
+}
+
+fn undefined_variable(name: &str, span: Span, vars: &HashMap<&str, &Variable>) -> Diagnostic {
+    let mut known: Vec<&str> = vars.keys().copied().collect();
+    known.sort_unstable();
+    let hint = crate::parse::did_you_mean(name, &known);
+    Diagnostic::error(format!("undefined variable `{name}`{hint}"), span)
+}
+
+fn undefined_term(v: &Variable, term: &str, span: Span) -> Diagnostic {
+    let known: Vec<&str> = v.terms.iter().map(|t| t.name.as_str()).collect();
+    let hint = crate::parse::did_you_mean(term, &known);
+    let msg = if known.is_empty() {
+        format!("undefined term `{term}`: `{}` has no terms", v.name)
+    } else {
+        format!("undefined term `{term}` of `{}`{hint}", v.name)
+    };
+    Diagnostic::error(msg, span)
+}
+
+fn variable<'m>(
+    v: &'m Variable,
+    vars: &HashMap<&str, &'m Variable>,
+    inputs: usize,
+    used_vars: &mut HashSet<&'m str>,
+    out: &mut Vec<Diagnostic>,
+) {
+    let range_span = v.range_span.unwrap_or(v.span);
+    if let Some((lo, hi)) = v.range {
+        if lo.is_nan() || hi.is_nan() {
+            out.push(Diagnostic::error(
+                format!("RANGE of `{}` is not a number", v.name),
+                range_span,
+            ));
+        } else if lo >= hi {
+            out.push(Diagnostic::error(
+                format!(
+                    "RANGE of `{}` is empty: {} ≥ {} (lo must be below hi)",
+                    v.name,
+                    num(lo),
+                    num(hi)
+                ),
+                range_span,
+            ));
+        }
+    }
+    let mut seen: HashSet<&str> = HashSet::new();
+    for t in &v.terms {
+        if !seen.insert(t.name.as_str()) {
+            out.push(Diagnostic::error(
+                format!("term `{}` of `{}` is defined twice", t.name, v.name),
+                t.span,
+            ));
+        }
+        if let Some(msg) = membership_problem(t, inputs) {
+            out.push(Diagnostic::error(
+                format!("term `{}` of `{}`: {msg}", t.name, v.name),
+                t.span,
+            ));
+        } else if let (Some((lo, hi)), Some((a, b))) = (v.range, core(t)) {
+            let tol = 1e-9 * (hi - lo).abs().max(1.0);
+            if lo < hi && (b < lo - tol || a > hi + tol) {
+                out.push(Diagnostic::warning(
+                    format!(
+                        "term `{}` of `{}` peaks outside its RANGE ({} .. {})",
+                        t.name,
+                        v.name,
+                        num(lo),
+                        num(hi)
+                    ),
+                    t.span,
+                ));
+            }
+        }
+        if let Membership::Function { expr, .. } = &t.mf {
+            function_vars(expr, t, vars, used_vars, out);
+        }
+    }
+    if v.kind != VarKind::Input && v.defuzzify.is_some() {
+        unbounded(v, out);
+    }
+}
+
+fn unbounded(v: &Variable, out: &mut Vec<Diagnostic>) {
+    let method = v.defuzzify.as_ref().and_then(|d| d.method);
+    let integral = !matches!(
+        method,
+        Some(DefuzzMethod::Cogs | DefuzzMethod::WeightedAverage | DefuzzMethod::WeightedSum)
+    );
+    if let Some((lo, hi)) = v.range {
+        if lo.is_infinite() || hi.is_infinite() {
+            out.push(Diagnostic::error(
+                format!(
+                    "output `{}` has an unbounded universe: RANGE := ({} .. {})",
+                    v.name,
+                    num(lo),
+                    num(hi)
+                ),
+                v.range_span.unwrap_or(v.span),
+            ));
+        }
+        return;
+    }
+    if !integral || v.terms.is_empty() {
+        return;
+    }
+    if let Some(t) = v.terms.iter().find(|t| estimated_support(&t.mf).is_none()) {
+        out.push(
+            Diagnostic::error(
+                format!(
+                    "output `{}` has an unbounded universe: no RANGE, and term `{}` extends to infinity",
+                    v.name, t.name
+                ),
+                v.span,
+            )
+            .with_note(format!("add RANGE := (lo .. hi); to DEFUZZIFY {}", v.name)),
+        );
+    } else if v.terms.iter().any(|t| support(&t.mf).is_none()) {
+        if let Some((lo, hi)) = universe(v) {
+            out.push(Diagnostic::warning(
+                format!(
+                    "output `{}` has no RANGE: its universe is cut to ({} .. {}) where its terms \
+                     fade out, as jFuzzyLogic does",
+                    v.name,
+                    num(lo),
+                    num(hi)
+                ),
+                v.span,
+            ));
+        }
+    }
+}
+
+fn function_vars<'m>(
+    e: &FnExpr,
+    t: &Term,
+    vars: &HashMap<&str, &'m Variable>,
+    used_vars: &mut HashSet<&'m str>,
+    out: &mut Vec<Diagnostic>,
+) {
+    match e {
+        FnExpr::Number(_) => {}
+        FnExpr::Var(name) => match vars.get(name.as_str()) {
+            Some(v) => {
+                used_vars.insert(v.name.as_str());
+            }
+            None => {
+                let mut d = undefined_variable(name, t.span, vars);
+                d.message = format!("term `{}`: {}", t.name, d.message);
+                out.push(d);
+            }
+        },
+        FnExpr::Neg(x) => function_vars(x, t, vars, used_vars, out),
+        FnExpr::Binary(_, x, y) => {
+            function_vars(x, t, vars, used_vars, out);
+            function_vars(y, t, vars, used_vars, out);
+        }
+        FnExpr::Call(_, args) => {
+            for a in args {
+                function_vars(a, t, vars, used_vars, out);
+            }
+        }
+    }
+}
+
+/// Why the parameters of `t` make no sense, if they do not.
+fn membership_problem(t: &Term, inputs: usize) -> Option<String> {
+    let h = t.height;
+    if !(0.0..=1.0).contains(&h) {
+        return Some(format!("height {} is outside [0, 1]", num(h)));
+    }
+    let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
+    let ordered = |xs: &[f64]| xs.windows(2).all(|w| w[0] <= w[1]);
+    let order_msg = |names: &str, xs: &[f64]| {
+        let shown: Vec<String> = xs.iter().map(|&x| num(x)).collect();
+        format!("needs {names}, found {}", shown.join(", "))
+    };
+    let positive = |what: &str, x: f64| {
+        (x <= 0.0).then(|| format!("{what} must be positive, found {}", num(x)))
+    };
+    let params: Vec<f64> = params_of(&t.mf);
+    if !finite(&params) {
+        return Some("a parameter is not a finite number".to_string());
+    }
+    match t.mf {
+        Membership::Points(ref p) | Membership::Discrete(ref p) => {
+            if p.is_empty() {
+                return Some("the point list is empty".to_string());
+            }
+            if let Some(w) = p.windows(2).find(|w| w[1].0 < w[0].0) {
+                return Some(format!(
+                    "points must have increasing x, but {} comes after {}",
+                    num(w[1].0),
+                    num(w[0].0)
+                ));
+            }
+            membership_values(p)
+        }
+        Membership::Singletons(ref p) => membership_values(p),
+        Membership::Singleton(_) | Membership::Constant(_) => None,
+        Membership::Triangle { a, b, c } => {
+            (!ordered(&[a, b, c])).then(|| order_msg("a ≤ b ≤ c", &[a, b, c]))
+        }
+        Membership::Trapezoid { a, b, c, d } => {
+            (!ordered(&[a, b, c, d])).then(|| order_msg("a ≤ b ≤ c ≤ d", &[a, b, c, d]))
+        }
+        Membership::PiShape { a, b, c, d } => (!ordered(&[a, b, c, d])).then(|| {
+            order_msg(
+                "bottom-left ≤ top-left ≤ top-right ≤ bottom-right",
+                &[a, b, c, d],
+            )
+        }),
+        Membership::Rectangle { start, end } => {
+            (start > end).then(|| order_msg("start ≤ end", &[start, end]))
+        }
+        Membership::Gaussian { sigma, .. } => positive("the standard deviation", sigma),
+        Membership::GaussianProduct {
+            sigma_a, sigma_b, ..
+        } => positive("the first standard deviation", sigma_a)
+            .or_else(|| positive("the second standard deviation", sigma_b)),
+        Membership::Bell { width, slope, .. } => {
+            positive("the width", width).or_else(|| positive("the slope", slope))
+        }
+        Membership::Cosine { width, .. } | Membership::Spike { width, .. } => {
+            positive("the width", width)
+        }
+        Membership::Ramp { start, end } => {
+            (start == end).then(|| format!("a ramp needs start ≠ end, found {} twice", num(start)))
+        }
+        Membership::SShape { start, end } | Membership::ZShape { start, end } => {
+            (start >= end).then(|| order_msg("start < end", &[start, end]))
+        }
+        Membership::Concave { inflection, end } => (inflection == end)
+            .then(|| format!("a concave needs inflection ≠ end, found {} twice", num(end))),
+        Membership::Binary { start, direction } => (start == direction).then(|| {
+            format!(
+                "a binary needs direction ≠ start, found {} twice",
+                num(start)
+            )
+        }),
+        Membership::Sigmoid { .. }
+        | Membership::SigmoidDifference { .. }
+        | Membership::SigmoidProduct { .. } => None,
+        Membership::Linear(ref c) => (c.len() != inputs + 1).then(|| {
+            format!(
+                "Linear needs one coefficient per input plus a constant: {} expected, found {}",
+                inputs + 1,
+                c.len()
+            )
+        }),
+        Membership::Function { .. } => None,
+    }
+}
+
+fn membership_values(p: &[(f64, f64)]) -> Option<String> {
+    p.iter().find(|q| !(0.0..=1.0).contains(&q.1)).map(|q| {
+        format!(
+            "membership {} at x = {} is outside [0, 1]",
+            num(q.1),
+            num(q.0)
+        )
+    })
+}
+
+fn params_of(mf: &Membership) -> Vec<f64> {
+    let pairs = |p: &[(f64, f64)]| p.iter().flat_map(|&(x, y)| [x, y]).collect();
+    match *mf {
+        Membership::Points(ref p) | Membership::Singletons(ref p) | Membership::Discrete(ref p) => {
+            pairs(p)
+        }
+        Membership::Singleton(x) | Membership::Constant(x) => vec![x],
+        Membership::Triangle { a, b, c } => vec![a, b, c],
+        Membership::Trapezoid { a, b, c, d } | Membership::PiShape { a, b, c, d } => {
+            vec![a, b, c, d]
+        }
+        Membership::Rectangle { start, end }
+        | Membership::Ramp { start, end }
+        | Membership::SShape { start, end }
+        | Membership::ZShape { start, end } => vec![start, end],
+        Membership::Gaussian { mean, sigma } => vec![mean, sigma],
+        Membership::GaussianProduct {
+            mean_a,
+            sigma_a,
+            mean_b,
+            sigma_b,
+        } => vec![mean_a, sigma_a, mean_b, sigma_b],
+        Membership::Bell {
+            center,
+            width,
+            slope,
+        } => vec![center, width, slope],
+        Membership::Cosine { center, width } | Membership::Spike { center, width } => {
+            vec![center, width]
+        }
+        Membership::Sigmoid { inflection, slope } => vec![inflection, slope],
+        Membership::SigmoidDifference {
+            left,
+            rising,
+            falling,
+            right,
+        }
+        | Membership::SigmoidProduct {
+            left,
+            rising,
+            falling,
+            right,
+        } => vec![left, rising, falling, right],
+        Membership::Concave { inflection, end } => vec![inflection, end],
+        Membership::Binary { start, direction } => vec![start, direction],
+        Membership::Linear(ref c) => c.clone(),
+        Membership::Function { .. } => Vec::new(),
+    }
+}
+
+fn de_morgan(t: TNorm) -> Option<SNorm> {
+    Some(match t {
+        TNorm::Min => SNorm::Max,
+        TNorm::Prod => SNorm::ProbabilisticSum,
+        TNorm::BoundedDifference => SNorm::BoundedSum,
+        TNorm::DrasticProduct => SNorm::DrasticSum,
+        TNorm::EinsteinProduct => SNorm::EinsteinSum,
+        TNorm::HamacherProduct => SNorm::HamacherSum,
+        TNorm::NilpotentMinimum => SNorm::NilpotentMaximum,
+    })
+}
+
+fn tnorm_name(t: TNorm) -> &'static str {
+    match t {
+        TNorm::Min => "MIN",
+        TNorm::Prod => "PROD",
+        TNorm::BoundedDifference => "BDIF",
+        TNorm::DrasticProduct => "DPROD",
+        TNorm::EinsteinProduct => "EPROD",
+        TNorm::HamacherProduct => "HPROD",
+        TNorm::NilpotentMinimum => "NMIN",
+    }
+}
+
+fn snorm_name(s: SNorm) -> &'static str {
+    match s {
+        SNorm::Max => "MAX",
+        SNorm::ProbabilisticSum => "ASUM",
+        SNorm::BoundedSum => "BSUM",
+        SNorm::DrasticSum => "DSUM",
+        SNorm::EinsteinSum => "ESUM",
+        SNorm::HamacherSum => "HSUM",
+        SNorm::NilpotentMaximum => "NMAX",
+        SNorm::NormalizedSum => "NSUM",
+        SNorm::UnboundedSum => "SUM",
+    }
+}
+
+/// A number as a user would write it (`0.5`, `10`, `-inf`).
+fn num(x: f64) -> String {
+    if x.is_nan() {
+        "nan".to_string()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else {
+        format!("{x}")
+    }
 }

@@ -22,6 +22,8 @@ use lower::{Lower, Stmt};
 use pest::Parser;
 use trivia::Trivia;
 
+pub(crate) use names::did_you_mean;
+
 /// Parses FCL source into the typed model. Syntax errors come back as diagnostics.
 ///
 /// When the file has errors, the (partial) model is validated as well and the
