@@ -1,18 +1,40 @@
-//! `wmr pack`: Write the six FMUs and Robot.ssp into a directory.
+//! `wmr pack`: write the six FMUs and Robot.ssp into a directory.
+//!
+//! The FMUs all carry a copy of the one FMI library built from the `fmu` crate
+//! (`libfmu.so`), renamed to `binaries/linux64/<modelIdentifier>.so`. It is found
+//! next to this executable (Cargo builds it into `target/<profile>/deps/` as part
+//! of building `wmr`), or at `$WMR_FMU_LIB`.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Arguments of `wmr pack`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Arguments (not defined yet).
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    rest: Vec<String>,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "out/fmu")]
+    pub out: PathBuf,
+}
+
+/// Packs everything into `out`; returns the files written.
+pub fn pack(out: &std::path::Path) -> Result<Vec<PathBuf>, String> {
+    let exe = std::env::current_exe().map_err(|e| format!("cannot locate wmr: {e}"))?;
+    let lib = fmu::package::find_library(&exe)?;
+    fmu::package::pack_all(out, &lib)
 }
 
 /// Runs the command.
 pub fn run(args: Args) -> ExitCode {
-    let _ = args.rest;
-    eprintln!("wmr pack: not available yet");
-    ExitCode::from(2)
+    match pack(&args.out) {
+        Ok(files) => {
+            for f in files {
+                println!("{}", f.display());
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("wmr pack: {e}");
+            ExitCode::FAILURE
+        }
+    }
 }

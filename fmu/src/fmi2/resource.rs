@@ -1,0 +1,62 @@
+//! Turning `fmuResourceLocation` into a directory.
+//!
+//! Masters pass it as `file:///p`, `file:///p/`, `file:/p` or `file://localhost/p`,
+//! percent-encoded. It is parsed as a URI (the `url` crate), never by string slicing.
+
+use std::path::PathBuf;
+
+/// The directory named by a resource-location URI, or why it names none.
+pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
+    let parsed = url::Url::parse(uri).map_err(|e| format!("resource location {uri:?}: {e}"))?;
+    if parsed.scheme() != "file" {
+        return Err(format!(
+            "resource location {uri:?}: only file: URIs are supported, not {}:",
+            parsed.scheme()
+        ));
+    }
+    match parsed.host_str() {
+        None | Some("") | Some("localhost") => {}
+        Some(h) => {
+            return Err(format!(
+                "resource location {uri:?}: remote host {h:?} is not supported"
+            ))
+        }
+    }
+    // `to_file_path` refuses non-local hosts, so map localhost to none first.
+    let mut local = parsed.clone();
+    let _ = local.set_host(None);
+    local
+        .to_file_path()
+        .map_err(|()| format!("resource location {uri:?} is not a local path"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accepts_every_form_masters_send() {
+        let want = PathBuf::from("/tmp/a b/resources");
+        for uri in [
+            "file:///tmp/a%20b/resources",
+            "file:///tmp/a%20b/resources/",
+            "file:/tmp/a%20b/resources",
+            "file://localhost/tmp/a%20b/resources",
+        ] {
+            let got = resource_dir(uri).unwrap();
+            assert_eq!(
+                got.components().collect::<Vec<_>>(),
+                want.components().collect::<Vec<_>>(),
+                "{uri}"
+            );
+        }
+    }
+
+    #[test]
+    fn refuses_what_is_not_a_local_file() {
+        assert!(resource_dir("http://example.com/x").is_err());
+        assert!(resource_dir("file://otherhost/x").is_err());
+        assert!(resource_dir("not a uri").is_err());
+        assert!(resource_dir("").is_err());
+    }
+}

@@ -1,0 +1,57 @@
+//! The models this library serves, and how `fmi2Instantiate` picks one from a GUID.
+
+use crate::meta::ModelInfo;
+use crate::model::{Context, Model};
+use crate::models;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Which implementation serves a model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ModelKind {
+    /// The WMRD block.
+    Kinematics,
+    /// The position-and-direction block.
+    PositionDirection,
+}
+
+/// The metadata of every model with a fixed interface, in packing order.
+pub fn builtin_models() -> Vec<ModelInfo> {
+    vec![
+        models::kinematics::info(),
+        models::position_direction::info(),
+    ]
+}
+
+/// The built-in model whose `modelName` is `name`.
+pub fn builtin(name: &str) -> Option<ModelInfo> {
+    builtin_models().into_iter().find(|m| m.model_name == name)
+}
+
+/// Finds the model an FMU with `guid` serves. Built-in models are recognised by
+/// their GUID alone; any other GUID must be that of the FuzzyController defined by
+/// the one `.fcl` file in `resource_dir`.
+pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<ModelInfo, String> {
+    if let Some(m) = builtin_models().into_iter().find(|m| m.guid() == guid) {
+        return Ok(m);
+    }
+    let _ = resource_dir;
+    Err(format!(
+        "GUID {guid} belongs to none of this library's models"
+    ))
+}
+
+/// Creates the model behind `info`.
+pub fn create(info: &ModelInfo, ctx: &Context) -> Result<Box<dyn Model>, String> {
+    let _ = ctx;
+    Ok(match info.kind {
+        ModelKind::Kinematics => Box::new(models::kinematics::Kinematics::default()),
+        ModelKind::PositionDirection => Box::new(models::position_direction::PositionDirection),
+    })
+}
+
+/// Whether instances of `info` read files from `resources/` (then an unusable
+/// resource location makes `fmi2Instantiate` fail).
+pub fn needs_resources(info: &ModelInfo) -> bool {
+    !info.resources.is_empty()
+}
