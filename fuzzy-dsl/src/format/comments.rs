@@ -11,8 +11,8 @@
 //!   when nothing follows inside the enclosing block, before that block's `END_…`
 //!   line (a *footer*). After the last block it ends the file.
 //!
-//! Comments inside an `OPTION` block are part of its verbatim body and are not
-//! placed separately.
+//! Comments inside an `OPTION` block or a `FUNCTION` expression are part of the
+//! verbatim text the model keeps, and are not placed separately.
 
 use crate::model::{FclFile, Span, VarKind};
 use std::collections::BTreeMap;
@@ -136,7 +136,9 @@ impl Placement {
         let text = src.map(|s| SourceText::new(s, &file.comments));
         let mut placement = Placement::default();
         for comment in &file.comments {
-            if items.options.iter().any(|o| inside(comment.span, *o)) {
+            if items.options.iter().any(|o| inside(comment.span, *o))
+                || in_function_text(file, comment)
+            {
                 continue;
             }
             let (anchor, slot) = match &text {
@@ -195,6 +197,21 @@ impl Placement {
 /// Whether `text` is a `//` or `#` comment (which runs to the end of its line).
 pub fn is_line_comment(text: &str) -> bool {
     text.starts_with("//") || text.starts_with('#')
+}
+
+/// Whether `comment` sits inside the expression of a `FUNCTION` term, whose text
+/// the model keeps verbatim (comments included).
+fn in_function_text(file: &FclFile, comment: &crate::model::Comment) -> bool {
+    file.blocks
+        .iter()
+        .flat_map(|b| &b.variables)
+        .flat_map(|v| &v.terms)
+        .any(|t| match &t.mf {
+            crate::model::Membership::Function { text, .. } => {
+                inside(comment.span, t.span) && text.contains(comment.text.as_str())
+            }
+            _ => false,
+        })
 }
 
 fn inside(inner: Span, outer: Span) -> bool {

@@ -440,7 +440,11 @@ fn function_expr(e: &FnExpr, out: &mut String) -> Result<(), String> {
             operand(r, out)?;
         }
         FnExpr::Call(name, args) => {
-            let lower = name.to_ascii_lowercase();
+            // The model's names are canonical: `ln` is fuzzylite's natural `log`.
+            let lower = match name.to_ascii_lowercase().as_str() {
+                "ln" => "log".to_string(),
+                other => other.to_string(),
+            };
             if !FUNCTIONS.contains(&lower.as_str()) {
                 return Err(format!("fuzzylite's Function has no function `{name}`"));
             }
@@ -650,11 +654,12 @@ fn lower_antecedent(
             }
             let pending = usize::from(negate);
             let operand = |e: &Antecedent, out: &mut String| -> Result<(), String> {
-                let compound = match e {
-                    Antecedent::And(..) | Antecedent::Or(..) => true,
-                    Antecedent::Not(inner) => !matches!(**inner, Antecedent::Is(_)),
-                    Antecedent::Is(_) => false,
-                };
+                // Negations end up on the propositions, so only AND/OR need parentheses.
+                let mut core = e;
+                while let Antecedent::Not(inner) = core {
+                    core = inner;
+                }
+                let compound = !matches!(core, Antecedent::Is(_));
                 if compound {
                     out.push('(');
                     lower_antecedent(e, pending, rb, out)?;

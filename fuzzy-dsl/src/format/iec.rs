@@ -46,13 +46,13 @@ fn write_block(w: &mut Writer, b: usize, fb: &FunctionBlock) {
         w.close(0, 1, "END_VAR", section);
     }
     for (v, var) in fb.variables.iter().enumerate() {
-        if var.defuzzify.is_none() && var.block_span.is_some() {
+        if block_kind(var) == Some(BlockKind::Fuzzify) {
             w.blank();
             write_fuzzify(w, b, v, var);
         }
     }
     for (v, var) in fb.variables.iter().enumerate() {
-        if var.defuzzify.is_some() {
+        if block_kind(var) == Some(BlockKind::Defuzzify) {
             w.blank();
             write_defuzzify(w, b, v, var);
         }
@@ -72,6 +72,24 @@ fn write_block(w: &mut Writer, b: usize, fb: &FunctionBlock) {
     }
     w.blank();
     w.close(0, 0, "END_FUNCTION_BLOCK", Anchor::Block(b));
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BlockKind {
+    Fuzzify,
+    Defuzzify,
+}
+
+/// Which block describes `var`: an output's block is a DEFUZZIFY even when it sets
+/// no METHOD, DEFAULT or ACCU (the model then has no [`crate::model::Defuzzify`]).
+fn block_kind(var: &Variable) -> Option<BlockKind> {
+    if var.defuzzify.is_some() || (var.kind == VarKind::Output && var.block_span.is_some()) {
+        Some(BlockKind::Defuzzify)
+    } else if var.block_span.is_some() {
+        Some(BlockKind::Fuzzify)
+    } else {
+        None
+    }
 }
 
 /// `KEYWORD name`, or the bare keyword for an anonymous block.
@@ -190,6 +208,15 @@ fn membership(term: &Term) -> String {
             .join(" ")
     };
     let mut text = match &term.mf {
+        // A point list has no height parameter; fuzzylite's Discrete is the same
+        // function with one.
+        Membership::Points(points) if term.height != 1.0 => {
+            let flat: Vec<String> = points
+                .iter()
+                .flat_map(|&(x, y)| [number(x), number(y)])
+                .collect();
+            format!("Discrete {}", flat.join(" "))
+        }
         Membership::Points(points) => pairs(points),
         Membership::Singleton(x) => number(*x),
         Membership::Singletons(points) => format!("SINGLETONS {}", pairs(points)),
@@ -311,7 +338,7 @@ fn rule_text(rule: &Rule) -> String {
     let conclusions: Vec<String> = rule.conclusions.iter().map(conclusion).collect();
     let mut text = match &rule.label {
         Some(label) => format!("RULE {label} : "),
-        None => "RULE : ".to_string(),
+        None => "RULE ".to_string(),
     };
     text.push_str("IF ");
     antecedent(&rule.antecedent, &mut text);
@@ -417,8 +444,9 @@ pub(super) fn method_name(m: DefuzzMethod) -> &'static str {
         DefuzzMethod::Rm => "RM",
         DefuzzMethod::Mm => "MM",
         DefuzzMethod::Cogs => "COGS",
-        DefuzzMethod::WeightedAverage => "WeightedAverage",
-        DefuzzMethod::WeightedSum => "WeightedSum",
+        // jFuzzyLogic's and fuzzylite's spellings of the Sugeno methods.
+        DefuzzMethod::WeightedAverage => "COGF",
+        DefuzzMethod::WeightedSum => "COGSS",
     }
 }
 

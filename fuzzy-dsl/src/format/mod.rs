@@ -25,7 +25,9 @@
 //! which jFuzzyLogic rejects), a singleton is a bare number, jFuzzyLogic weighted
 //! singletons are `SINGLETONS (x, μ) …`, and a function is `FUNCTION` followed by
 //! its text as written. A fuzzylite height other than 1 is written as the trailing
-//! parameter.
+//! parameter (a point list with a height becomes the equal fuzzylite `Discrete`).
+//! Hedges are written in lower case, as fuzzylite spells them; an unlabelled rule
+//! is `RULE IF …`.
 //!
 //! Numbers are written in the shortest form that parses back to the identical
 //! `f64` (see [`number`]).
