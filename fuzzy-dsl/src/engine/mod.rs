@@ -1,24 +1,434 @@
-//! The compiled, allocation-free evaluator.
+//! The compiled, allocation-free, exact evaluator.
+//!
+//! [`Engine::compile`] lowers a validated [`FunctionBlock`] into flat tables
+//! (indices instead of names, postfix antecedent programs, membership
+//! functions restricted to each output's range, scratch buffers sized up
+//! front). [`Engine::evaluate`] then runs without allocating.
+//!
+//! # Semantics
+//!
+//! The engine follows fuzzylite 6 wherever fuzzylite defines a behaviour:
+//!
+//! * **Fuzzification** uses fuzzylite's membership formulas, including its
+//!   `1e-6` tolerant comparisons at the breakpoints. Inputs outside their
+//!   RANGE are **not** clamped; `LOCK : RANGE` on an input clamps it.
+//! * **Hedges** apply right to left (the one next to the term first):
+//!   `not` 1 − μ, `very` μ², `somewhat` √μ, `extremely` 2μ² if μ ≤ 0.5 else
+//!   1 − 2(1 − μ)², `seldom` √(μ/2) if μ ≤ 0.5 else 1 − √((1 − μ)/2), `any` 1.
+//!   IEC `IS NOT` is an outer `not`; `NOT (…)` is 1 − degree.
+//! * **AND / OR** use the rule block's T-norm / S-norm (default MIN / MAX when
+//!   the block names none); see [`norms`] for every formula.
+//! * **Rules**: a rule's degree is `weight × antecedent` and the rule fires
+//!   only when that degree is above 0 in fuzzylite's sense (`Op::isGt` with
+//!   tolerance 1e-6, i.e. degrees below 1e-6 do not fire). Each conclusion
+//!   adds its output term with that degree times the conclusion's own `WITH`
+//!   weight (a conclusion with weight 0 is skipped); hedges on a conclusion
+//!   modify the degree for it **and the following conclusions of the same
+//!   rule**, as fuzzylite's `Consequent::modify` does.
+//! * **ACT** is MIN (clip) or PROD (scale), default MIN. **ACCU** folds the
+//!   activated terms from 0. It is the ACCU of the DEFUZZIFY block, else the
+//!   ACCU of the first rule block concluding on the output, else **MAX**
+//!   (fuzzylite requires one; jFuzzyLogic's default would be SUM, which gives
+//!   different numbers whenever two activated terms overlap).
+//! * **Rule blocks** run in file order; disabled blocks are skipped.
+//! * **Chaining**: an antecedent that tests an output variable reads that
+//!   output's aggregated degree for the term so far (ACCU over the degrees of
+//!   its fired conclusions, or their sum when the output has no ACCU), as
+//!   fuzzylite's `Aggregated::activationDegree`.
+//! * **DEFAULT / NC**: when no rule fired for an output, it takes its DEFAULT
+//!   (NaN when none is given); with `NC` (or fuzzylite's `LOCK : PREVIOUS`) it
+//!   keeps its last finite value instead, if there is one. The memory is per
+//!   engine instance ([`Engine::memory`], [`Engine::reset`]).
+//! * An output with fired rules but zero area defuzzifies to **NaN**, as in
+//!   fuzzylite. `LOCK : RANGE` clamps the defuzzified value to RANGE.
+//!
+//! # Defuzzification
+//!
+//! * **COG** ∫xμ/∫μ, **COA** the bisector of the area (the midpoint of the
+//!   bisecting interval when a zero gap makes it one), **LM / RM** the
+//!   smallest / largest maximiser, **MM** the mean of the **first** maximal
+//!   plateau (fuzzylite's choice). The maximal set is `{x : μ(x) ≥ h(1 −
+//!   1e-10)}` with `h = sup μ`; each connected component is a plateau.
+//!   Integrals run over RANGE (or, without RANGE, the span of the terms).
+//! * **Exact** for piecewise-linear terms (points, triangles, trapezoids,
+//!   rectangles, ramps, discrete, binary, constant) with MIN or PROD
+//!   activation under MAX, SUM, BSUM, NSUM, DSUM or NMAX accumulation: the
+//!   aggregate is built as an exact PL function (see [`pl`]) and integrated in
+//!   closed form. Under ASUM it is a polynomial between breakpoints and is
+//!   integrated with a Gauss–Legendre rule of sufficient degree (exact); under
+//!   ESUM/HSUM and for curved terms adaptive quadrature reaches a relative
+//!   1e-12 (see [`quadrature`]).
+//! * **COGS, WeightedAverage, WeightedSum** are fuzzylite's weighted
+//!   defuzzifiers over every fired conclusion: Sugeno Constant/Linear/Function
+//!   terms, singletons, and Tsukamoto for monotonic terms (see [`weighted`]).
+//!   Integral methods over an output made only of singletons use the discrete
+//!   aggregate (ACCU of ACT(μᵢ, w) at each position).
+//! * [`EngineOptions::resolution`] `= Some(n)` replaces the exact integral
+//!   defuzzifiers by fuzzylite's n-sample midpoint loops (see [`sampled`]),
+//!   which reproduces fuzzylite's outputs bit for bit.
 
-use crate::model::FunctionBlock;
+mod compile;
+mod defuzz;
+mod function;
+mod membership;
+pub mod norms;
+mod pl;
+mod quadrature;
+mod sampled;
+mod weighted;
+
+use crate::diag::Diagnostic;
+use crate::model::{FunctionBlock, Hedge};
+use compile::{AOp, Act, CBlock, InputVar, OutVar};
+use defuzz::Scratch;
+use membership::Vars;
+use norms::{hedge, is_gt, snorm, tnorm, MACHEPS};
 
 /// Options for compiling an [`Engine`].
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct EngineOptions {
-    /// `Some(n)`: defuzzify with fuzzylite's n-sample midpoint rule instead of exactly.
+    /// `Some(n)`: defuzzify COG/COA/LM/RM/MM with fuzzylite's n-sample midpoint
+    /// rule over RANGE (bit-compatible with fuzzylite) instead of exactly.
     pub resolution: Option<usize>,
+    /// Which function block [`Engine::from_fcl_with`] compiles (default: the first).
+    pub block: Option<String>,
 }
 
-/// A compiled function block.
+/// Why a block cannot be compiled or an engine call was rejected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EngineError {
+    /// A rule names a variable the block does not declare.
+    #[error("unknown variable `{name}`")]
+    UnknownVariable {
+        /// The name as written.
+        name: String,
+    },
+    /// A rule names a term its variable does not have.
+    #[error("variable `{var}` has no term `{term}`")]
+    UnknownTerm {
+        /// The variable.
+        var: String,
+        /// The term as written.
+        term: String,
+    },
+    /// Something the engine cannot evaluate, with the reason.
+    #[error("{0}")]
+    Unsupported(String),
+    /// `evaluate_named` got a name that is not an input.
+    #[error("`{0}` is not an input variable")]
+    UnknownInput(String),
+    /// `evaluate_named` did not get a value for this input.
+    #[error("no value given for input `{0}`")]
+    MissingInput(String),
+    /// `set_memory` got a slice of the wrong length.
+    #[error("memory has {expected} values, got {got}")]
+    MemoryLength {
+        /// [`Engine::memory`]'s length.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
+    /// The resolution option is zero.
+    #[error("resolution must be at least 1")]
+    ZeroResolution,
+}
+
+/// A compiled function block; cheap to clone, one instance per controller.
 #[derive(Debug, Clone)]
 pub struct Engine {
-    _private: (),
+    resolution: Option<usize>,
+    input_names: Vec<String>,
+    output_names: Vec<String>,
+    inputs: Vec<InputVar>,
+    outs: Vec<OutVar>,
+    blocks: Vec<CBlock>,
+    gl: Vec<Vec<(f64, f64)>>,
+    /// Input values of the current evaluation (after LOCK : RANGE).
+    xin: Vec<f64>,
+    /// `[value of each defuzzified variable…, last finite value of each…]`.
+    mem: Vec<f64>,
+    scratch: Scratch,
 }
 
 impl Engine {
     /// Compiles a validated function block.
-    pub fn compile(fb: &FunctionBlock, options: &EngineOptions) -> Result<Engine, String> {
-        let _ = (fb, options);
-        Err("the engine is not built yet".into())
+    pub fn compile(fb: &FunctionBlock, opts: &EngineOptions) -> Result<Engine, EngineError> {
+        if opts.resolution == Some(0) {
+            return Err(EngineError::ZeroResolution);
+        }
+        let c = compile::compile(fb)?;
+        let n_out = c.outs.len();
+        Ok(Engine {
+            resolution: opts.resolution,
+            xin: vec![f64::NAN; c.inputs.len()],
+            mem: vec![f64::NAN; 2 * n_out],
+            scratch: Scratch::with_capacity(c.cap_pl, c.cap_brk, c.cap_terms),
+            input_names: c.input_names,
+            output_names: c.output_names,
+            inputs: c.inputs,
+            outs: c.outs,
+            blocks: c.blocks,
+            gl: c.gl,
+        })
+    }
+
+    /// Parses, validates and compiles the first function block of `src`.
+    pub fn from_fcl(src: &str) -> Result<Engine, Vec<Diagnostic>> {
+        Self::from_fcl_with(src, &EngineOptions::default())
+    }
+
+    /// Like [`Engine::from_fcl`], with options (block name, resolution).
+    pub fn from_fcl_with(src: &str, opts: &EngineOptions) -> Result<Engine, Vec<Diagnostic>> {
+        let (file, _warnings) = crate::load(src)?;
+        let fb = match &opts.block {
+            Some(name) => file
+                .blocks
+                .iter()
+                .find(|b| &b.name == name)
+                .ok_or_else(|| {
+                    vec![Diagnostic::error(
+                        format!("no FUNCTION_BLOCK named `{name}`"),
+                        crate::model::Span::new(0, 0),
+                    )]
+                })?,
+            None => file.blocks.first().ok_or_else(|| {
+                vec![Diagnostic::error(
+                    "the file has no FUNCTION_BLOCK",
+                    crate::model::Span::new(0, 0),
+                )]
+            })?,
+        };
+        Engine::compile(fb, opts).map_err(|e| vec![Diagnostic::error(e.to_string(), fb.span)])
+    }
+
+    /// Input variable names, in declaration order (the order of `evaluate`'s inputs).
+    pub fn input_names(&self) -> &[String] {
+        &self.input_names
+    }
+
+    /// Output variable names, in declaration order (the order of `evaluate`'s outputs).
+    pub fn output_names(&self) -> &[String] {
+        &self.output_names
+    }
+
+    /// The index of input `name`.
+    pub fn input_index(&self, name: &str) -> Option<usize> {
+        self.input_names.iter().position(|n| n == name)
+    }
+
+    /// The index of output `name`.
+    pub fn output_index(&self, name: &str) -> Option<usize> {
+        self.output_names.iter().position(|n| n == name)
+    }
+
+    /// The fuzzylite-compatible sampling resolution, if any.
+    pub fn resolution(&self) -> Option<usize> {
+        self.resolution
+    }
+
+    /// Evaluates once: `inputs` by input index, results into `outputs` by
+    /// output index. Does not allocate.
+    ///
+    /// # Panics
+    ///
+    /// When `inputs.len()` or `outputs.len()` differ from the number of inputs
+    /// or outputs.
+    pub fn evaluate(&mut self, inputs: &[f64], outputs: &mut [f64]) {
+        assert_eq!(
+            inputs.len(),
+            self.inputs.len(),
+            "Engine::evaluate: expected {} inputs",
+            self.inputs.len()
+        );
+        assert_eq!(
+            outputs.len(),
+            self.output_names.len(),
+            "Engine::evaluate: expected {} outputs",
+            self.output_names.len()
+        );
+        for (i, &v) in inputs.iter().enumerate() {
+            self.xin[i] = match self.inputs[i].lock {
+                Some((lo, hi)) => bound(v, lo, hi),
+                None => v,
+            };
+        }
+        for o in &mut self.outs {
+            o.acts.clear();
+            o.deg.fill(0.0);
+        }
+        let n = self.outs.len();
+        for b in &self.blocks {
+            if b.enabled {
+                fire_block(b, &self.inputs, &mut self.outs, &self.xin, &self.mem[..n]);
+            }
+        }
+        for k in 0..n {
+            let o = &self.outs[k];
+            if !o.enabled {
+                continue;
+            }
+            let (vals, prevs) = self.mem.split_at_mut(n);
+            if vals[k].is_finite() {
+                prevs[k] = vals[k];
+            }
+            let result = if o.acts.is_empty() {
+                if o.lock_previous && !prevs[k].is_nan() {
+                    prevs[k]
+                } else {
+                    o.default
+                }
+            } else {
+                let vars = Vars {
+                    inputs: &self.xin,
+                    outputs: vals,
+                };
+                defuzz::defuzzify(o, vars, &mut self.scratch, &self.gl, self.resolution)
+            };
+            vals[k] = if o.lock_range {
+                bound(result, o.lo, o.hi)
+            } else {
+                result
+            };
+        }
+        outputs.copy_from_slice(&self.mem[..self.output_names.len()]);
+    }
+
+    /// Evaluates with inputs given by name; returns `(output name, value)` in
+    /// output order. Every input must be given exactly once… or at least once:
+    /// a repeated name takes its last value.
+    pub fn evaluate_named(
+        &mut self,
+        inputs: &[(&str, f64)],
+    ) -> Result<Vec<(String, f64)>, EngineError> {
+        let mut xs = vec![f64::NAN; self.input_names.len()];
+        let mut seen = vec![false; xs.len()];
+        for &(name, v) in inputs {
+            let i = self
+                .input_index(name)
+                .ok_or_else(|| EngineError::UnknownInput(name.to_string()))?;
+            xs[i] = v;
+            seen[i] = true;
+        }
+        if let Some(i) = seen.iter().position(|s| !s) {
+            return Err(EngineError::MissingInput(self.input_names[i].clone()));
+        }
+        let mut out = vec![0.0; self.output_names.len()];
+        self.evaluate(&xs, &mut out);
+        Ok(self.output_names.iter().cloned().zip(out).collect())
+    }
+
+    /// Forgets the NC memory (every value becomes NaN), as after compiling.
+    pub fn reset(&mut self) {
+        self.mem.fill(f64::NAN);
+    }
+
+    /// The state that `NC` depends on, for saving and restoring (e.g. FMU
+    /// state): for each defuzzified variable (outputs in order, then locals
+    /// with a DEFUZZIFY block) its current value, followed by the same
+    /// variables' last finite values.
+    pub fn memory(&self) -> &[f64] {
+        &self.mem
+    }
+
+    /// Restores a state obtained from [`Engine::memory`].
+    pub fn set_memory(&mut self, m: &[f64]) -> Result<(), EngineError> {
+        if m.len() != self.mem.len() {
+            return Err(EngineError::MemoryLength {
+                expected: self.mem.len(),
+                got: m.len(),
+            });
+        }
+        self.mem.copy_from_slice(m);
+        Ok(())
     }
 }
+
+/// fuzzylite `Op::bound`: NaN passes through.
+fn bound(x: f64, lo: f64, hi: f64) -> f64 {
+    if x > hi {
+        hi
+    } else if x < lo {
+        lo
+    } else {
+        x
+    }
+}
+
+fn apply_hedges(hs: &[Hedge], mut x: f64) -> f64 {
+    for &h in hs.iter().rev() {
+        x = hedge(h, x);
+    }
+    x
+}
+
+/// Evaluates every rule of a block and records the fired conclusions.
+fn fire_block(b: &CBlock, inputs: &[InputVar], outs: &mut [OutVar], xin: &[f64], vals: &[f64]) {
+    let vars = Vars {
+        inputs: xin,
+        outputs: vals,
+    };
+    let mut stack = [0.0f64; function::MAX_DEPTH];
+    for r in &b.rules {
+        let mut sp = 0usize;
+        for op in &b.ops[r.ops.0 as usize..r.ops.1 as usize] {
+            match *op {
+                AOp::Const(v) => {
+                    stack[sp] = v;
+                    sp += 1;
+                }
+                AOp::In { var, term, h0, h1 } => {
+                    let mu = inputs[var as usize].terms[term as usize].eval(
+                        xin[var as usize],
+                        MACHEPS,
+                        vars,
+                    );
+                    stack[sp] = apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu);
+                    sp += 1;
+                }
+                AOp::Out { var, term, h0, h1 } => {
+                    let mu = outs[var as usize].deg[term as usize];
+                    stack[sp] = apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu);
+                    sp += 1;
+                }
+                AOp::Not => stack[sp - 1] = 1.0 - stack[sp - 1],
+                AOp::And => {
+                    sp -= 1;
+                    stack[sp - 1] = tnorm(b.and, stack[sp - 1], stack[sp]);
+                }
+                AOp::Or => {
+                    sp -= 1;
+                    stack[sp - 1] = snorm(b.or, stack[sp - 1], stack[sp]);
+                }
+            }
+        }
+        let antecedent = if sp > 0 { stack[sp - 1] } else { f64::NAN };
+        let mut degree = r.weight * antecedent;
+        if !is_gt(degree, 0.0) {
+            continue;
+        }
+        for c in &b.concl[r.concl.0 as usize..r.concl.1 as usize] {
+            let o = &mut outs[c.out as usize];
+            if !o.enabled {
+                continue;
+            }
+            degree = apply_hedges(&b.hedges[c.h0 as usize..c.h1 as usize], degree);
+            if c.weight <= 0.0 {
+                continue;
+            }
+            let w = degree * c.weight;
+            let t = c.term as usize;
+            o.acts.push(Act {
+                term: c.term,
+                w,
+                act: b.act,
+            });
+            o.deg[t] = match o.accu {
+                Some(s) => snorm(s, o.deg[t], w),
+                None => o.deg[t] + w,
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

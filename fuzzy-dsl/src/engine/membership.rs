@@ -1,0 +1,864 @@
+//! Compiled membership functions.
+//!
+//! [`Mf::eval`] reproduces fuzzylite 6's `Term::membership` formula by formula
+//! (same operation order, same `1e-6` tolerant comparisons when `tol` is
+//! [`MACHEPS`](super::norms::MACHEPS)), so that fuzzification and the
+//! `resolution` mode match fuzzylite bit for bit. With `tol = 0` the comparisons
+//! are exact, which is what the exact defuzzifiers integrate.
+//!
+//! Piecewise-linear shapes (points, triangle, trapezoid, rectangle, ramp,
+//! discrete, binary, constant) also export their knots ([`Mf::knots`]): a list
+//! of `(x, μ)` with flat extension beyond both ends, where two knots with the
+//! same `x` are a jump.
+
+use super::function::{Env, Program};
+use super::norms::{is_eq_tol, is_ge, is_ge_tol, is_gt_tol, is_le_tol, is_lt_tol, MACHEPS};
+
+/// Variable values a term may read (Sugeno `Linear`, `Function`).
+#[derive(Clone, Copy)]
+pub(crate) struct Vars<'a> {
+    pub inputs: &'a [f64],
+    pub outputs: &'a [f64],
+}
+
+/// A compiled shape. Parameters follow fuzzylite 6.
+#[derive(Debug, Clone, PartialEq)]
+#[allow(clippy::enum_variant_names)]
+pub(crate) enum Shape {
+    /// IEC points / fuzzylite Discrete, sorted by x (stable, so duplicates keep order).
+    Discrete {
+        xs: Vec<f64>,
+        ys: Vec<f64>,
+    },
+    /// IEC singleton; only meaningful to the singleton defuzzifiers.
+    Singletons {
+        pts: Vec<(f64, f64)>,
+    },
+    Triangle {
+        a: f64,
+        b: f64,
+        c: f64,
+    },
+    Trapezoid {
+        a: f64,
+        b: f64,
+        c: f64,
+        d: f64,
+    },
+    Rectangle {
+        start: f64,
+        end: f64,
+    },
+    Gaussian {
+        mean: f64,
+        sigma: f64,
+    },
+    GaussianProduct {
+        ma: f64,
+        sa: f64,
+        mb: f64,
+        sb: f64,
+    },
+    Bell {
+        center: f64,
+        width: f64,
+        slope: f64,
+    },
+    Cosine {
+        center: f64,
+        width: f64,
+    },
+    Ramp {
+        start: f64,
+        end: f64,
+    },
+    Sigmoid {
+        inflection: f64,
+        slope: f64,
+    },
+    SigmoidDifference {
+        left: f64,
+        rising: f64,
+        falling: f64,
+        right: f64,
+    },
+    SigmoidProduct {
+        left: f64,
+        rising: f64,
+        falling: f64,
+        right: f64,
+    },
+    SShape {
+        start: f64,
+        end: f64,
+    },
+    ZShape {
+        start: f64,
+        end: f64,
+    },
+    PiShape {
+        a: f64,
+        b: f64,
+        c: f64,
+        d: f64,
+    },
+    Concave {
+        inflection: f64,
+        end: f64,
+    },
+    Spike {
+        center: f64,
+        width: f64,
+    },
+    Binary {
+        start: f64,
+        direction: f64,
+    },
+    Constant(f64),
+    Linear(Vec<f64>),
+    Function(Program),
+}
+
+/// A membership function: a shape and fuzzylite's height factor.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Mf {
+    pub shape: Shape,
+    pub height: f64,
+}
+
+impl Mf {
+    /// Whether this is an IEC/jFuzzyLogic singleton (or singleton list).
+    pub(crate) fn is_singleton(&self) -> bool {
+        matches!(self.shape, Shape::Singletons { .. })
+    }
+
+    /// Whether this is a Sugeno output term (Constant, Linear, Function).
+    pub(crate) fn is_sugeno(&self) -> bool {
+        matches!(
+            self.shape,
+            Shape::Constant(_) | Shape::Linear(_) | Shape::Function(_)
+        )
+    }
+
+    /// Whether μ does not depend on the inputs (everything but Linear and
+    /// Functions that read variables).
+    pub(crate) fn is_static(&self) -> bool {
+        !matches!(self.shape, Shape::Linear(_) | Shape::Function(_))
+    }
+
+    /// The membership degree at `x`.
+    ///
+    /// `tol` is the comparison tolerance: fuzzylite's `1e-6` for fuzzylite
+    /// conformance, or 0 for the mathematically exact shape.
+    pub(crate) fn eval(&self, x: f64, tol: f64, vars: Vars<'_>) -> f64 {
+        let h = self.height;
+        let lt = |a: f64, b: f64| is_lt_tol(a, b, tol);
+        let le = |a: f64, b: f64| is_le_tol(a, b, tol);
+        let gt = |a: f64, b: f64| is_gt_tol(a, b, tol);
+        let ge = |a: f64, b: f64| is_ge_tol(a, b, tol);
+        let eq = |a: f64, b: f64| is_eq_tol(a, b, tol);
+        match &self.shape {
+            Shape::Constant(v) => return *v,
+            Shape::Linear(coefs) => return linear(coefs, vars.inputs),
+            Shape::Function(p) => {
+                return p.eval(&Env {
+                    x,
+                    inputs: vars.inputs,
+                    outputs: vars.outputs,
+                })
+            }
+            _ => {}
+        }
+        if x.is_nan() {
+            return f64::NAN;
+        }
+        match &self.shape {
+            Shape::Discrete { xs, ys } => {
+                let n = xs.len();
+                if n == 0 {
+                    return f64::NAN;
+                }
+                if le(x, xs[0]) {
+                    return h * ys[0];
+                }
+                if ge(x, xs[n - 1]) {
+                    return h * ys[n - 1];
+                }
+                // First index with xs[i] >= x (std::lower_bound).
+                let lb = xs.partition_point(|&v| v < x);
+                if eq(x, xs[lb]) {
+                    return h * ys[lb];
+                }
+                // First index with xs[i] > x (std::upper_bound).
+                let ub = xs.partition_point(|&v| v <= x);
+                let lo = lb - 1;
+                h * ((ys[ub] - ys[lo]) / (xs[ub] - xs[lo]) * (x - xs[lo]) + ys[lo])
+            }
+            Shape::Singletons { pts } => {
+                // Zero-width spikes: only exactly at a singleton.
+                let mut mu = 0.0f64;
+                for &(px, py) in pts {
+                    if x == px {
+                        mu = mu.max(py);
+                    }
+                }
+                h * mu
+            }
+            &Shape::Triangle { a, b, c } => {
+                if lt(x, a) || gt(x, c) {
+                    return h * 0.0;
+                }
+                if eq(x, b) {
+                    return h * 1.0;
+                }
+                if lt(x, b) {
+                    if a == f64::NEG_INFINITY {
+                        return h * 1.0;
+                    }
+                    return h * (x - a) / (b - a);
+                }
+                if c == f64::INFINITY {
+                    return h * 1.0;
+                }
+                h * (c - x) / (c - b)
+            }
+            &Shape::Trapezoid { a, b, c, d } => {
+                if lt(x, a) || gt(x, d) {
+                    return h * 0.0;
+                }
+                if lt(x, b) {
+                    if a == f64::NEG_INFINITY {
+                        return h * 1.0;
+                    }
+                    return h * super::norms::fl_min(1.0, (x - a) / (b - a));
+                }
+                if le(x, c) {
+                    return h * 1.0;
+                }
+                if lt(x, d) {
+                    if d == f64::INFINITY {
+                        return h * 1.0;
+                    }
+                    return h * (d - x) / (d - c);
+                }
+                if d == f64::INFINITY {
+                    return h * 1.0;
+                }
+                h * 0.0
+            }
+            &Shape::Rectangle { start, end } => {
+                if ge(x, start) && le(x, end) {
+                    h * 1.0
+                } else {
+                    h * 0.0
+                }
+            }
+            &Shape::Gaussian { mean, sigma } => {
+                h * ((-(x - mean) * (x - mean)) / (2.0 * sigma * sigma)).exp()
+            }
+            &Shape::GaussianProduct { ma, sa, mb, sb } => {
+                let mut a = 1.0;
+                let mut b = 1.0;
+                if lt(x, ma) {
+                    a = ((-(x - ma) * (x - ma)) / (2.0 * sa * sa)).exp();
+                }
+                if gt(x, mb) {
+                    b = ((-(x - mb) * (x - mb)) / (2.0 * sb * sb)).exp();
+                }
+                h * a * b
+            }
+            &Shape::Bell {
+                center,
+                width,
+                slope,
+            } => h * (1.0 / (1.0 + ((x - center) / width).abs().powf(2.0 * slope))),
+            &Shape::Cosine { center, width } => {
+                if lt(x, center - 0.5 * width) || gt(x, center + 0.5 * width) {
+                    return h * 0.0;
+                }
+                let pi = 4.0 * 1.0f64.atan();
+                h * (0.5 * (1.0 + (2.0 / width * pi * (x - center)).cos()))
+            }
+            &Shape::Ramp { start, end } => {
+                if eq(start, end) {
+                    return h * 0.0;
+                }
+                if lt(start, end) {
+                    if le(x, start) {
+                        return h * 0.0;
+                    }
+                    if ge(x, end) {
+                        return h * 1.0;
+                    }
+                    h * (x - start) / (end - start)
+                } else {
+                    if ge(x, start) {
+                        return h * 0.0;
+                    }
+                    if le(x, end) {
+                        return h * 1.0;
+                    }
+                    h * (start - x) / (start - end)
+                }
+            }
+            &Shape::Sigmoid { inflection, slope } => {
+                h * 1.0 / (1.0 + (-slope * (x - inflection)).exp())
+            }
+            &Shape::SigmoidDifference {
+                left,
+                rising,
+                falling,
+                right,
+            } => {
+                let a = 1.0 / (1.0 + (-rising * (x - left)).exp());
+                let b = 1.0 / (1.0 + (-falling * (x - right)).exp());
+                h * (a - b).abs()
+            }
+            &Shape::SigmoidProduct {
+                left,
+                rising,
+                falling,
+                right,
+            } => {
+                let a = 1.0 + (-rising * (x - left)).exp();
+                let b = 1.0 + (-falling * (x - right)).exp();
+                h * 1.0 / (a * b)
+            }
+            &Shape::SShape { start, end } => {
+                if le(x, start) {
+                    return h * 0.0;
+                }
+                if le(x, 0.5 * (start + end)) {
+                    let t = (x - start) / (end - start);
+                    return h * (2.0 * (t * t));
+                }
+                if lt(x, end) {
+                    let t = (x - end) / (end - start);
+                    return h * (1.0 - 2.0 * (t * t));
+                }
+                h * 1.0
+            }
+            &Shape::ZShape { start, end } => {
+                if le(x, start) {
+                    return h * 1.0;
+                }
+                if le(x, 0.5 * (start + end)) {
+                    let t = (x - start) / (end - start);
+                    return h * (1.0 - 2.0 * (t * t));
+                }
+                if lt(x, end) {
+                    let t = (x - end) / (end - start);
+                    return h * (2.0 * (t * t));
+                }
+                h * 0.0
+            }
+            &Shape::PiShape { a, b, c, d } => {
+                let s = if le(x, a) {
+                    0.0
+                } else if le(x, 0.5 * (a + b)) {
+                    let t = (x - a) / (b - a);
+                    2.0 * (t * t)
+                } else if lt(x, b) {
+                    let t = (x - b) / (b - a);
+                    1.0 - 2.0 * (t * t)
+                } else {
+                    1.0
+                };
+                let z = if le(x, c) {
+                    1.0
+                } else if le(x, 0.5 * (c + d)) {
+                    let t = (x - c) / (d - c);
+                    1.0 - 2.0 * (t * t)
+                } else if lt(x, d) {
+                    let t = (x - d) / (d - c);
+                    2.0 * (t * t)
+                } else {
+                    0.0
+                };
+                h * s * z
+            }
+            &Shape::Concave { inflection, end } => {
+                if le(inflection, end) {
+                    if lt(x, end) {
+                        return h * (end - inflection) / (2.0 * end - inflection - x);
+                    }
+                } else if gt(x, end) {
+                    return h * (inflection - end) / (inflection - 2.0 * end + x);
+                }
+                h * 1.0
+            }
+            &Shape::Spike { center, width } => h * (-(10.0 / width * (x - center)).abs()).exp(),
+            &Shape::Binary { start, direction } => {
+                if direction > start && ge(x, start) {
+                    return h * 1.0;
+                }
+                if direction < start && le(x, start) {
+                    return h * 1.0;
+                }
+                h * 0.0
+            }
+            Shape::Constant(_) | Shape::Linear(_) | Shape::Function(_) => unreachable!(),
+        }
+    }
+
+    /// fuzzylite 6's `Term::tsukamoto(w, min, max)`: the inverse of a monotonic
+    /// term (Ramp, Sigmoid, SShape, ZShape, Concave); `membership(w)` for all
+    /// other terms, which makes Constant/Linear/Function terms Sugeno outputs.
+    pub(crate) fn tsukamoto(&self, w: f64, min: f64, max: f64, vars: Vars<'_>) -> f64 {
+        match self.shape {
+            Shape::Ramp { start, end } => (end - start) / (1.0 - 0.0) * (w - 0.0) + start,
+            Shape::Sigmoid { inflection, slope } => {
+                if super::norms::is_eq(w, 1.0) {
+                    if is_ge(slope, 0.0) {
+                        max
+                    } else {
+                        min
+                    }
+                } else if super::norms::is_eq(w, 0.0) {
+                    if is_ge(slope, 0.0) {
+                        min
+                    } else {
+                        max
+                    }
+                } else {
+                    inflection + ((1.0 / w - 1.0).ln() / -slope)
+                }
+            }
+            Shape::SShape { start, end } => {
+                let d = end - start;
+                let a = start + (0.5 * w * d * d).sqrt();
+                let b = end + (-0.5 * (w - 1.0) * d * d).sqrt();
+                if (w - self.eval(a, MACHEPS, vars)).abs() < (w - self.eval(b, MACHEPS, vars)).abs()
+                {
+                    a
+                } else {
+                    b
+                }
+            }
+            Shape::ZShape { start, end } => {
+                let d = end - start;
+                let a = start + (-0.5 * (w - 1.0) * d * d).sqrt();
+                let b = end + (0.5 * w * d * d).sqrt();
+                if (w - self.eval(a, MACHEPS, vars)).abs() < (w - self.eval(b, MACHEPS, vars)).abs()
+                {
+                    a
+                } else {
+                    b
+                }
+            }
+            Shape::Concave { inflection, end } => {
+                (inflection - end) / self.eval(w, MACHEPS, vars) + 2.0 * end - inflection
+            }
+            _ => self.eval(w, MACHEPS, vars),
+        }
+    }
+
+    /// The shape as knots `(x, μ)` (height applied) with flat extension beyond
+    /// both ends, or `None` when it is curved or depends on the inputs.
+    pub(crate) fn knots(&self) -> Option<Vec<(f64, f64)>> {
+        let h = self.height;
+        let ninf = f64::NEG_INFINITY;
+        let pinf = f64::INFINITY;
+        let k: Vec<(f64, f64)> = match self.shape {
+            Shape::Discrete { ref xs, ref ys } => {
+                if xs.is_empty() {
+                    return None;
+                }
+                xs.iter().zip(ys).map(|(&x, &y)| (x, h * y)).collect()
+            }
+            Shape::Triangle { a, b, c } => {
+                let mut v = Vec::new();
+                if a > ninf {
+                    v.push((a, 0.0));
+                }
+                v.push((b, h));
+                if c < pinf {
+                    v.push((c, 0.0));
+                }
+                v
+            }
+            Shape::Trapezoid { a, b, c, d } => {
+                let mut v = Vec::new();
+                if a > ninf {
+                    v.push((a, 0.0));
+                }
+                if b > ninf {
+                    v.push((b, h));
+                }
+                if c < pinf {
+                    v.push((c, h));
+                }
+                if d < pinf {
+                    v.push((d, 0.0));
+                }
+                if v.is_empty() {
+                    v.push((0.0, h));
+                }
+                v
+            }
+            Shape::Rectangle { start, end } => {
+                let mut v = Vec::new();
+                if end < start {
+                    v.push((0.0, 0.0));
+                } else {
+                    if start > ninf {
+                        v.push((start, 0.0));
+                        v.push((start, h));
+                    }
+                    if end < pinf {
+                        v.push((end, h));
+                        v.push((end, 0.0));
+                    }
+                    if v.is_empty() {
+                        v.push((0.0, h));
+                    }
+                }
+                v
+            }
+            Shape::Ramp { start, end } => {
+                if start == end {
+                    vec![(start, 0.0)]
+                } else if start < end {
+                    vec![(start, 0.0), (end, h)]
+                } else {
+                    vec![(end, h), (start, 0.0)]
+                }
+            }
+            Shape::Binary { start, direction } => {
+                if direction > start {
+                    vec![(start, 0.0), (start, h)]
+                } else if direction < start {
+                    vec![(start, h), (start, 0.0)]
+                } else {
+                    vec![(start, 0.0)]
+                }
+            }
+            Shape::Constant(v) => vec![(0.0, v)],
+            _ => return None,
+        };
+        if k.iter().any(|&(x, y)| !x.is_finite() || !y.is_finite()) {
+            return None;
+        }
+        Some(k)
+    }
+
+    /// Points where the shape has a kink or a jump (for the adaptive quadrature).
+    pub(crate) fn kinks(&self, out: &mut Vec<f64>) {
+        if let Some(k) = self.knots() {
+            out.extend(k.iter().map(|p| p.0));
+            return;
+        }
+        match self.shape {
+            Shape::GaussianProduct { ma, mb, .. } => out.extend([ma, mb]),
+            Shape::Cosine { center, width } => {
+                out.extend([center - 0.5 * width, center, center + 0.5 * width])
+            }
+            Shape::SShape { start, end } | Shape::ZShape { start, end } => {
+                out.extend([start, 0.5 * (start + end), end])
+            }
+            Shape::PiShape { a, b, c, d } => out.extend([a, 0.5 * (a + b), b, c, 0.5 * (c + d), d]),
+            Shape::Concave { end, .. } => out.push(end),
+            Shape::Spike { center, .. } => out.push(center),
+            Shape::Bell { center, .. } => out.push(center),
+            Shape::SigmoidDifference { left, right, .. } => out.extend([left, right]),
+            _ => {}
+        }
+    }
+}
+
+/// Sugeno linear output: Σ cᵢ·inputᵢ plus the constant when there is one more
+/// coefficient than inputs (fuzzylite `Linear::membership`).
+pub(crate) fn linear(coefs: &[f64], inputs: &[f64]) -> f64 {
+    let mut r = 0.0;
+    for (i, &v) in inputs.iter().enumerate() {
+        if i < coefs.len() {
+            r += coefs[i] * v;
+        }
+    }
+    if coefs.len() > inputs.len() {
+        r += coefs[coefs.len() - 1];
+    }
+    r
+}
+
+/// Evaluates knots (flat extension) at `x`, taking the right limit at a jump.
+pub(crate) fn knots_right(k: &[(f64, f64)], x: f64) -> f64 {
+    // Last index with k.x <= x.
+    let n = k.partition_point(|p| p.0 <= x);
+    if n == 0 {
+        return k[0].1;
+    }
+    let i = n - 1;
+    if i + 1 >= k.len() {
+        return k[i].1;
+    }
+    interp(k[i], k[i + 1], x)
+}
+
+/// Evaluates knots (flat extension) at `x`, taking the left limit at a jump.
+pub(crate) fn knots_left(k: &[(f64, f64)], x: f64) -> f64 {
+    // First index with k.x >= x.
+    let j = k.partition_point(|p| p.0 < x);
+    if j >= k.len() {
+        return k[k.len() - 1].1;
+    }
+    if j == 0 {
+        return k[0].1;
+    }
+    interp(k[j - 1], k[j], x)
+}
+
+/// Linear interpolation on a segment, exact at its ends.
+#[inline]
+pub(crate) fn interp(p0: (f64, f64), p1: (f64, f64), x: f64) -> f64 {
+    if x == p0.0 {
+        p0.1
+    } else if x == p1.0 {
+        p1.1
+    } else {
+        p0.1 + (p1.1 - p0.1) * ((x - p0.0) / (p1.0 - p0.0))
+    }
+}
+
+/// Restricts knots to `[lo, hi]` (`lo < hi`): the result starts at `lo` with
+/// the right limit there and ends at `hi` with the left limit.
+pub(crate) fn restrict(k: &[(f64, f64)], lo: f64, hi: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(k.len() + 2);
+    out.push((lo, knots_right(k, lo)));
+    for &p in k {
+        if p.0 > lo && p.0 < hi {
+            out.push(p);
+        }
+    }
+    out.push((hi, knots_left(k, hi)));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const NOVARS: Vars<'static> = Vars {
+        inputs: &[],
+        outputs: &[],
+    };
+
+    fn mf(shape: Shape) -> Mf {
+        Mf { shape, height: 1.0 }
+    }
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() < 1e-12
+    }
+
+    #[test]
+    fn piecewise_linear_shapes() {
+        let t = mf(Shape::Triangle {
+            a: 0.0,
+            b: 1.0,
+            c: 3.0,
+        });
+        assert_eq!(t.eval(-1.0, MACHEPS, NOVARS), 0.0);
+        assert!(close(t.eval(0.5, MACHEPS, NOVARS), 0.5));
+        assert_eq!(t.eval(1.0, MACHEPS, NOVARS), 1.0);
+        assert!(close(t.eval(2.0, MACHEPS, NOVARS), 0.5));
+        assert_eq!(t.eval(3.5, MACHEPS, NOVARS), 0.0);
+
+        let z = mf(Shape::Trapezoid {
+            a: 0.0,
+            b: 1.0,
+            c: 2.0,
+            d: 4.0,
+        });
+        assert!(close(z.eval(0.25, MACHEPS, NOVARS), 0.25));
+        assert_eq!(z.eval(1.5, MACHEPS, NOVARS), 1.0);
+        assert!(close(z.eval(3.0, MACHEPS, NOVARS), 0.5));
+
+        let r = mf(Shape::Rectangle {
+            start: 1.0,
+            end: 2.0,
+        });
+        assert_eq!(r.eval(0.9, MACHEPS, NOVARS), 0.0);
+        assert_eq!(r.eval(1.5, MACHEPS, NOVARS), 1.0);
+
+        let up = mf(Shape::Ramp {
+            start: 0.0,
+            end: 2.0,
+        });
+        let down = mf(Shape::Ramp {
+            start: 2.0,
+            end: 0.0,
+        });
+        assert!(close(up.eval(0.5, MACHEPS, NOVARS), 0.25));
+        assert!(close(down.eval(0.5, MACHEPS, NOVARS), 0.75));
+        assert_eq!(up.eval(3.0, MACHEPS, NOVARS), 1.0);
+
+        let d = mf(Shape::Discrete {
+            xs: vec![0.0, 1.0, 3.0],
+            ys: vec![0.2, 1.0, 0.0],
+        });
+        assert!(close(d.eval(-5.0, MACHEPS, NOVARS), 0.2));
+        assert!(close(d.eval(0.5, MACHEPS, NOVARS), 0.6));
+        assert!(close(d.eval(2.0, MACHEPS, NOVARS), 0.5));
+        assert!(close(d.eval(9.0, MACHEPS, NOVARS), 0.0));
+
+        let b = mf(Shape::Binary {
+            start: 1.0,
+            direction: 5.0,
+        });
+        assert_eq!(b.eval(0.5, MACHEPS, NOVARS), 0.0);
+        assert_eq!(b.eval(1.5, MACHEPS, NOVARS), 1.0);
+    }
+
+    #[test]
+    fn curved_shapes() {
+        let g = mf(Shape::Gaussian {
+            mean: 1.0,
+            sigma: 2.0,
+        });
+        assert!(close(g.eval(3.0, MACHEPS, NOVARS), (-0.5f64).exp()));
+        let b = mf(Shape::Bell {
+            center: 0.0,
+            width: 2.0,
+            slope: 1.0,
+        });
+        assert!(close(b.eval(2.0, MACHEPS, NOVARS), 0.5));
+        let c = mf(Shape::Cosine {
+            center: 0.0,
+            width: 2.0,
+        });
+        assert!(close(c.eval(0.5, MACHEPS, NOVARS), 0.5));
+        assert_eq!(c.eval(1.5, MACHEPS, NOVARS), 0.0);
+        let s = mf(Shape::Sigmoid {
+            inflection: 1.0,
+            slope: 3.0,
+        });
+        assert!(close(s.eval(1.0, MACHEPS, NOVARS), 0.5));
+        let ss = mf(Shape::SShape {
+            start: 0.0,
+            end: 2.0,
+        });
+        assert!(close(ss.eval(0.5, MACHEPS, NOVARS), 0.125));
+        assert!(close(ss.eval(1.5, MACHEPS, NOVARS), 0.875));
+        let zs = mf(Shape::ZShape {
+            start: 0.0,
+            end: 2.0,
+        });
+        assert!(close(zs.eval(0.5, MACHEPS, NOVARS), 0.875));
+        let pi = mf(Shape::PiShape {
+            a: 0.0,
+            b: 2.0,
+            c: 4.0,
+            d: 6.0,
+        });
+        assert!(close(pi.eval(3.0, MACHEPS, NOVARS), 1.0));
+        assert!(close(pi.eval(0.5, MACHEPS, NOVARS), 0.125));
+        let cc = mf(Shape::Concave {
+            inflection: 0.0,
+            end: 1.0,
+        });
+        // (1 - 0) / (2 - 0 - 0.5)
+        assert!(close(cc.eval(0.5, MACHEPS, NOVARS), 1.0 / 1.5));
+        let sp = mf(Shape::Spike {
+            center: 0.0,
+            width: 10.0,
+        });
+        assert!(close(sp.eval(1.0, MACHEPS, NOVARS), (-1.0f64).exp()));
+        let gp = mf(Shape::GaussianProduct {
+            ma: 0.0,
+            sa: 1.0,
+            mb: 2.0,
+            sb: 1.0,
+        });
+        assert_eq!(gp.eval(1.0, MACHEPS, NOVARS), 1.0);
+        assert!(close(gp.eval(3.0, MACHEPS, NOVARS), (-0.5f64).exp()));
+        let sd = mf(Shape::SigmoidDifference {
+            left: 0.0,
+            rising: 10.0,
+            falling: 10.0,
+            right: 2.0,
+        });
+        assert!(sd.eval(1.0, MACHEPS, NOVARS) > 0.99);
+        let spr = mf(Shape::SigmoidProduct {
+            left: 0.0,
+            rising: 10.0,
+            falling: -10.0,
+            right: 2.0,
+        });
+        assert!(spr.eval(1.0, MACHEPS, NOVARS) > 0.99);
+    }
+
+    #[test]
+    fn height_scales() {
+        let t = Mf {
+            shape: Shape::Triangle {
+                a: 0.0,
+                b: 1.0,
+                c: 2.0,
+            },
+            height: 0.5,
+        };
+        assert!(close(t.eval(0.5, MACHEPS, NOVARS), 0.25));
+        assert_eq!(t.knots().unwrap()[1], (1.0, 0.5));
+    }
+
+    #[test]
+    fn sugeno_terms() {
+        let l = mf(Shape::Linear(vec![2.0, 3.0, 1.0]));
+        let v = Vars {
+            inputs: &[1.0, 2.0],
+            outputs: &[],
+        };
+        assert_eq!(l.eval(0.3, MACHEPS, v), 9.0);
+        assert_eq!(mf(Shape::Constant(0.7)).eval(123.0, MACHEPS, v), 0.7);
+    }
+
+    #[test]
+    fn tsukamoto_inverts_monotonic_terms() {
+        let r = mf(Shape::Ramp {
+            start: 0.0,
+            end: 10.0,
+        });
+        assert!(close(r.tsukamoto(0.3, 0.0, 10.0, NOVARS), 3.0));
+        let s = mf(Shape::Sigmoid {
+            inflection: 5.0,
+            slope: 2.0,
+        });
+        let z = s.tsukamoto(0.3, 0.0, 10.0, NOVARS);
+        assert!(close(s.eval(z, 0.0, NOVARS), 0.3));
+        // fuzzylite's S/Z inverses pick the closer of two candidate roots;
+        // hand-computed: S(0,4) at 0.2 → √(0.5·0.2·16); Z(0,4) at 0.2 → √(0.5·0.8·16).
+        let ss = mf(Shape::SShape {
+            start: 0.0,
+            end: 4.0,
+        });
+        assert!(close(ss.tsukamoto(0.2, 0.0, 4.0, NOVARS), 1.6f64.sqrt()));
+        let zs = mf(Shape::ZShape {
+            start: 0.0,
+            end: 4.0,
+        });
+        assert!(close(zs.tsukamoto(0.2, 0.0, 4.0, NOVARS), 6.4f64.sqrt()));
+        let cc = mf(Shape::Concave {
+            inflection: 0.0,
+            end: 1.0,
+        });
+        // (i − e)/μ(w) + 2e − i with μ(0.5) = 1/1.5.
+        assert!(close(cc.tsukamoto(0.5, 0.0, 1.0, NOVARS), -1.5 + 2.0));
+    }
+
+    #[test]
+    fn knots_restrict_with_limits() {
+        let k = vec![(1.0, 0.0), (1.0, 1.0), (3.0, 1.0), (3.0, 0.0)];
+        let r = restrict(&k, 0.0, 2.0);
+        assert_eq!(r, vec![(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (2.0, 1.0)]);
+        let r = restrict(&k, 1.0, 3.0);
+        assert_eq!(r, vec![(1.0, 1.0), (3.0, 1.0)]);
+        let t = mf(Shape::Triangle {
+            a: 0.0,
+            b: 1.0,
+            c: 2.0,
+        });
+        let r = restrict(&t.knots().unwrap(), -1.0, 1.5);
+        assert_eq!(r, vec![(-1.0, 0.0), (0.0, 0.0), (1.0, 1.0), (1.5, 0.5)]);
+    }
+}

@@ -1,0 +1,462 @@
+//! Gauss–Legendre quadrature and the defuzzifiers for aggregates that are not
+//! piecewise linear.
+//!
+//! Two cases reach this module:
+//!
+//! * PL terms accumulated by ASUM (probabilistic sum): between two consecutive
+//!   breakpoints of the activated terms each term is linear, so the fold
+//!   `1 − Π(1 − aᵢ)` is a polynomial of degree `n` (the number of
+//!   activations) and `x·μ` one of degree `n + 1`. A Gauss–Legendre rule with
+//!   `⌈(n + 2)/2⌉` nodes is exact for both, so these integrals are exact up to
+//!   rounding.
+//! * Curved terms (Gaussian, Bell, sigmoids, Cosine, …) and the rational
+//!   accumulations ESUM and HSUM: smooth between breakpoints, integrated by
+//!   adaptive bisection with an 8-node Gauss–Legendre rule on each half until
+//!   the two-level estimates agree to a relative 1e-12 (the issue asks for
+//!   1e-9).
+//!
+//! The bisector solves `∫ₗₒˣ μ = half` by safeguarded Newton steps; maxima are
+//! found by sampling each elementary interval and refining with golden-section
+//! search, then the plateau ends by bisection (to ~1e-15 of the range).
+
+use super::pl::{Plateaus, PLATEAU_REL_TOL};
+
+/// Nodes and weights of the `m`-point Gauss–Legendre rule on `[-1, 1]`.
+pub(crate) fn gauss_legendre(m: usize) -> Vec<(f64, f64)> {
+    let mut rule = Vec::with_capacity(m);
+    for i in 1..=m {
+        let mut x = (std::f64::consts::PI * (i as f64 - 0.25) / (m as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0f64, x);
+            for k in 2..=m {
+                let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
+                p0 = p1;
+                p1 = p2;
+            }
+            if m == 1 {
+                p0 = 1.0;
+                p1 = x;
+            }
+            dp = m as f64 * (x * p1 - p0) / (x * x - 1.0);
+            let dx = p1 / dp;
+            x -= dx;
+            if dx.abs() < 1e-16 {
+                break;
+            }
+        }
+        // Recompute the derivative at the converged node for the weight.
+        let (mut p0, mut p1) = (1.0f64, x);
+        for k in 2..=m {
+            let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
+            p0 = p1;
+            p1 = p2;
+        }
+        if m > 1 {
+            dp = m as f64 * (x * p1 - p0) / (x * x - 1.0);
+        }
+        let w = if m == 1 {
+            2.0
+        } else {
+            2.0 / ((1.0 - x * x) * dp * dp)
+        };
+        rule.push((if m == 1 { 0.0 } else { x }, w));
+    }
+    rule
+}
+
+/// `(∫f, ∫x·f)` on `[a, b]` with a fixed rule.
+#[inline]
+pub(crate) fn rule_integrate(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    rule: &[(f64, f64)],
+) -> (f64, f64) {
+    let c = 0.5 * (a + b);
+    let h = 0.5 * (b - a);
+    let mut s = 0.0;
+    let mut sx = 0.0;
+    for &(t, w) in rule {
+        let x = c + h * t;
+        let y = f(x);
+        s += w * y;
+        sx += w * x * y;
+    }
+    (s * h, sx * h)
+}
+
+/// How to integrate between breakpoints.
+#[derive(Clone, Copy)]
+pub(crate) enum Quad<'r> {
+    /// A rule exact for the integrand (polynomial between breakpoints).
+    Fixed(&'r [(f64, f64)]),
+    /// Adaptive bisection with the given 8-point rule.
+    Adaptive(&'r [(f64, f64)]),
+}
+
+const REL_TOL: f64 = 1e-12;
+const MAX_DEPTH: u32 = 40;
+
+#[allow(clippy::too_many_arguments)]
+fn adapt(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    whole: (f64, f64),
+    tol: f64,
+    xscale: f64,
+    rule: &[(f64, f64)],
+    depth: u32,
+) -> (f64, f64) {
+    let m = 0.5 * (a + b);
+    let l = rule_integrate(f, a, m, rule);
+    let r = rule_integrate(f, m, b, rule);
+    let sum = (l.0 + r.0, l.1 + r.1);
+    let ok = (sum.0 - whole.0).abs() <= tol && (sum.1 - whole.1).abs() <= tol * xscale;
+    if ok || depth == 0 || m <= a || m >= b {
+        return sum;
+    }
+    let l = adapt(f, a, m, l, 0.5 * tol, xscale, rule, depth - 1);
+    let r = adapt(f, m, b, r, 0.5 * tol, xscale, rule, depth - 1);
+    (l.0 + r.0, l.1 + r.1)
+}
+
+/// `(∫f, ∫x·f)` on `[a, b]`; `scale` is an estimate of `∫|f|` over the whole
+/// domain, which sets the absolute tolerance of the adaptive rule.
+pub(crate) fn integrate(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    q: Quad<'_>,
+    scale: f64,
+    xscale: f64,
+) -> (f64, f64) {
+    if b <= a {
+        return (0.0, 0.0);
+    }
+    match q {
+        Quad::Fixed(rule) => rule_integrate(f, a, b, rule),
+        Quad::Adaptive(rule) => {
+            let whole = rule_integrate(f, a, b, rule);
+            let tol = (REL_TOL * scale).max(1e-300);
+            adapt(f, a, b, whole, tol, xscale, rule, MAX_DEPTH)
+        }
+    }
+}
+
+/// Integral defuzzifiers for an aggregate given pointwise.
+pub(crate) struct Generic<'a> {
+    /// Sorted breakpoints, first = lo, last = hi.
+    pub brk: &'a [f64],
+    /// How to integrate between breakpoints.
+    pub quad: Quad<'a>,
+}
+
+impl Generic<'_> {
+    fn scale(&self, f: &mut dyn FnMut(f64) -> f64) -> (f64, f64) {
+        // A coarse estimate of ∫|f| for the absolute tolerance.
+        let mut s = 0.0;
+        let lo = self.brk[0];
+        let hi = self.brk[self.brk.len() - 1];
+        let n = 64;
+        let dx = (hi - lo) / n as f64;
+        for i in 0..n {
+            s += f(lo + (i as f64 + 0.5) * dx).abs() * dx;
+        }
+        (s.max(1e-300), lo.abs().max(hi.abs()).max(1.0))
+    }
+
+    /// `(∫μ, ∫xμ)` over the domain; per-interval areas go to `cum`.
+    pub(crate) fn totals(&self, f: &mut dyn FnMut(f64) -> f64, cum: &mut Vec<f64>) -> (f64, f64) {
+        let (scale, xs) = self.scale(f);
+        cum.clear();
+        let mut a = 0.0;
+        let mut m = 0.0;
+        for w in self.brk.windows(2) {
+            let (ia, im) = integrate(f, w[0], w[1], self.quad, scale, xs);
+            cum.push(ia);
+            a += ia;
+            m += im;
+        }
+        (a, m)
+    }
+
+    /// Centre of gravity.
+    pub(crate) fn centroid(&self, f: &mut dyn FnMut(f64) -> f64, cum: &mut Vec<f64>) -> f64 {
+        let (a, m) = self.totals(f, cum);
+        m / a
+    }
+
+    /// Solves `∫ₐˣ f = r` for x in `[a, b]` (from the left) or `∫ₓᵇ f = r`
+    /// (from the right), with safeguarded Newton steps.
+    #[allow(clippy::too_many_arguments)]
+    fn solve(
+        &self,
+        f: &mut dyn FnMut(f64) -> f64,
+        a: f64,
+        b: f64,
+        r: f64,
+        from_left: bool,
+        scale: f64,
+        xs: f64,
+    ) -> f64 {
+        let (mut lo, mut hi) = (a, b);
+        let mut x = 0.5 * (a + b);
+        for _ in 0..100 {
+            let g = if from_left {
+                integrate(f, a, x, self.quad, scale, xs).0 - r
+            } else {
+                integrate(f, x, b, self.quad, scale, xs).0 - r
+            };
+            // G is increasing in x from the left, decreasing from the right.
+            let increasing_g = if from_left { g } else { -g };
+            if increasing_g > 0.0 {
+                hi = x;
+            } else {
+                lo = x;
+            }
+            if g.abs() <= 1e-15 * scale || hi - lo <= 1e-15 * xs {
+                break;
+            }
+            let d = f(x);
+            let step = if from_left { g / d } else { -g / d };
+            let nx = x - step;
+            x = if d > 0.0 && nx > lo && nx < hi {
+                nx
+            } else {
+                0.5 * (lo + hi)
+            };
+        }
+        x
+    }
+
+    /// Centre of area (bisector); the midpoint of the bisecting interval when
+    /// a zero gap makes it an interval.
+    pub(crate) fn bisector(&self, f: &mut dyn FnMut(f64) -> f64, cum: &mut Vec<f64>) -> f64 {
+        let (total, _) = self.totals(f, cum);
+        if total.is_nan() || total <= 0.0 {
+            return f64::NAN;
+        }
+        let (scale, xs) = self.scale(f);
+        let half = 0.5 * total;
+        let n = cum.len();
+        let mut left = self.brk[n];
+        let mut acc = 0.0;
+        for (j, &c) in cum.iter().enumerate() {
+            if acc + c >= half {
+                left = self.solve(f, self.brk[j], self.brk[j + 1], half - acc, true, scale, xs);
+                break;
+            }
+            acc += c;
+        }
+        let mut right = self.brk[0];
+        let mut acc = 0.0;
+        for (j, &c) in cum.iter().enumerate().rev() {
+            if acc + c >= half {
+                right = self.solve(
+                    f,
+                    self.brk[j],
+                    self.brk[j + 1],
+                    half - acc,
+                    false,
+                    scale,
+                    xs,
+                );
+                break;
+            }
+            acc += c;
+        }
+        0.5 * (left + right)
+    }
+
+    /// `(LM, RM, MM)` as in [`super::pl::maxima`], found numerically.
+    pub(crate) fn maxima(&self, f: &mut dyn FnMut(f64) -> f64) -> (f64, f64, f64) {
+        const S: usize = 48;
+        let lo = self.brk[0];
+        let hi = self.brk[self.brk.len() - 1];
+        // Pass 1: the supremum, sampled then refined around local maxima.
+        let mut h = f64::NEG_INFINITY;
+        let mut cand = [(0.0f64, 0.0f64); 64];
+        let mut ncand = 0usize;
+        for w in self.brk.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if b <= a {
+                continue;
+            }
+            let dx = (b - a) / S as f64;
+            let mut prev2 = f64::NEG_INFINITY;
+            let mut prev = f(a);
+            h = h.max(prev);
+            for k in 1..=S {
+                let x = if k == S { b } else { a + k as f64 * dx };
+                let y = f(x);
+                h = h.max(y);
+                if k >= 2 && prev >= prev2 && prev >= y {
+                    let c = a + (k - 1) as f64 * dx;
+                    let xm = golden_arg(f, c - dx, c + dx);
+                    let ym = f(xm);
+                    h = h.max(ym);
+                    if ncand < cand.len() {
+                        cand[ncand] = (xm, ym);
+                        ncand += 1;
+                    }
+                }
+                prev2 = prev;
+                prev = y;
+            }
+        }
+        let thr = h - PLATEAU_REL_TOL * h.abs();
+        // Pass 2: the maximal set as a union of intervals, left to right.
+        let mut set = Plateaus::new(1e-12 * (hi - lo));
+        let mut x_prev = lo;
+        let mut above_prev = f(lo) >= thr;
+        if above_prev {
+            set.add(lo, lo);
+        }
+        for w in self.brk.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if b <= a {
+                continue;
+            }
+            let dx = (b - a) / S as f64;
+            for k in 1..=S {
+                let x = if k == S { b } else { a + k as f64 * dx };
+                let above = f(x) >= thr;
+                match (above_prev, above) {
+                    (true, true) => set.add(x_prev, x),
+                    (true, false) => set.add(x_prev, edge(f, x_prev, x, thr)),
+                    (false, true) => set.add(edge(f, x, x_prev, thr), x),
+                    (false, false) => {
+                        // A narrow peak between two samples that are both below.
+                        for &(xm, ym) in &cand[..ncand] {
+                            if xm > x_prev && xm < x && ym >= thr {
+                                set.add(edge(f, xm, x_prev, thr), edge(f, xm, x, thr));
+                                break;
+                            }
+                        }
+                    }
+                }
+                x_prev = x;
+                above_prev = above;
+            }
+        }
+        set.finish().unwrap_or((lo, hi, 0.5 * (lo + hi)))
+    }
+}
+
+/// The boundary between `inside` (f ≥ thr) and `outside` (f < thr) by bisection.
+fn edge(f: &mut dyn FnMut(f64) -> f64, inside: f64, outside: f64, thr: f64) -> f64 {
+    let (mut a, mut b) = (inside, outside);
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if m == a || m == b {
+            break;
+        }
+        if f(m) >= thr {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    a
+}
+
+/// The arg max of f on `[a, b]` by golden-section search.
+fn golden_arg(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> f64 {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (a, b);
+    let mut c = b - g * (b - a);
+    let mut d = a + g * (b - a);
+    let mut fc = f(c);
+    let mut fd = f(d);
+    for _ in 0..120 {
+        if (b - a).abs() <= 1e-15 * (a.abs() + b.abs()).max(1e-300) {
+            break;
+        }
+        if fc >= fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = f(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = f(d);
+        }
+    }
+    if fc >= fd {
+        c
+    } else {
+        d
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn legendre_rules_are_exact_for_polynomials() {
+        for m in 1..=12 {
+            let r = gauss_legendre(m);
+            let wsum: f64 = r.iter().map(|p| p.1).sum();
+            assert!((wsum - 2.0).abs() < 1e-13, "m={m}");
+            // ∫_0^2 x^(2m-1) dx = 2^(2m) / (2m)
+            let deg = 2 * m - 1;
+            let mut f = |x: f64| x.powi(deg as i32 - 1);
+            let (_, got) = rule_integrate(&mut f, 0.0, 2.0, &r);
+            let want = 2f64.powi(2 * m as i32) / (2 * m) as f64;
+            assert!((got - want).abs() < 1e-11 * want, "m={m} {got} {want}");
+        }
+    }
+
+    #[test]
+    fn adaptive_gaussian_integral() {
+        let r = gauss_legendre(8);
+        let mut f = |x: f64| (-x * x / 2.0).exp();
+        let (a, m) = integrate(&mut f, -10.0, 10.0, Quad::Adaptive(&r), 2.5, 10.0);
+        assert!((a - (2.0 * std::f64::consts::PI).sqrt()).abs() < 1e-12);
+        assert!(m.abs() < 1e-12);
+    }
+
+    #[test]
+    fn generic_defuzzifiers_on_a_clipped_gaussian() {
+        let r = gauss_legendre(8);
+        // min(gauss(3, 1), 0.5) on [-4, 10]: plateau where gauss ≥ 0.5.
+        let mut f = |x: f64| ((-(x - 3.0) * (x - 3.0)) / 2.0).exp().min(0.5);
+        let brk = [-4.0, 10.0];
+        let g = Generic {
+            brk: &brk,
+            quad: Quad::Adaptive(&r),
+        };
+        let mut cum = Vec::new();
+        let c = g.centroid(&mut f, &mut cum);
+        assert!((c - 3.0).abs() < 1e-6, "{c}");
+        let b = g.bisector(&mut f, &mut cum);
+        assert!((b - 3.0).abs() < 1e-6, "{b}");
+        let (lm, rm, mm) = g.maxima(&mut f);
+        let half_width = (2.0 * 2f64.ln()).sqrt();
+        assert!((lm - (3.0 - half_width)).abs() < 1e-9, "{lm}");
+        assert!((rm - (3.0 + half_width)).abs() < 1e-9, "{rm}");
+        assert!((mm - 3.0).abs() < 1e-9, "{mm}");
+    }
+
+    #[test]
+    fn generic_maxima_of_a_narrow_peak() {
+        let r = gauss_legendre(8);
+        let mut f = |x: f64| (-((x - 4.321) / 1e-3).powi(2)).exp();
+        let brk = [0.0, 10.0];
+        let g = Generic {
+            brk: &brk,
+            quad: Quad::Adaptive(&r),
+        };
+        let (lm, rm, mm) = g.maxima(&mut f);
+        for v in [lm, rm, mm] {
+            assert!((v - 4.321).abs() < 1e-6, "{lm} {rm} {mm}");
+        }
+    }
+}
