@@ -9,20 +9,30 @@
 //!   evaluates the same way (linear in between, flat beyond the ends);
 //! * a singleton of an output defuzzified by a weighted method is a `Constant`;
 //! * `ACCU` written in a rule block goes to every output that block concludes;
-//! * an output without `METHOD` gets `COG`, the model's documented default;
+//! * what the file leaves to defaults is written out with the engine's defaults
+//!   (fuzzylite has none): `AND : MIN`, `OR : MAX`, `ACT : MIN`; `ACCU` is the
+//!   output's own, else that of the first rule block concluding it, else `MAX`;
+//!   `METHOD` is a weighted average when every term is a singleton or a Sugeno
+//!   term, else `COG`;
+//! * an output without `RANGE` gets the universe it is defuzzified over
+//!   ([`crate::validate::universe`]);
 //! * a `NOT (…)` around a compound antecedent (which fuzzylite would silently
 //!   drop) is pushed down to the propositions by De Morgan's law, which requires
 //!   the block's AND and OR to be dual (MIN/MAX, PROD/ASUM, …); a single `NOT`
 //!   under MIN/MAX is bit-identical, anything else equal up to rounding;
 //! * per-conclusion weights become rule weights, splitting a rule into adjacent
 //!   rules when its conclusions have different weights (each output still sees its
-//!   contributions in the same order).
+//!   contributions in the same order). One edge differs: fuzzylite fires a rule
+//!   when `weight × degree` exceeds its 1e-6 tolerance, while the engine tests the
+//!   rule's degree before it applies a conclusion's own weight, so a conclusion
+//!   whose weighted degree is at most 1e-6 counts as fired only in the engine.
 //!
 //! What has no exact fuzzylite counterpart is an error with a span: local
 //! variables, several function blocks, `OPTION` blocks, jFuzzyLogic weighted
-//! singletons, a singleton outside a weighted output, an output without RANGE,
-//! an output whose rule blocks disagree on ACCU, a missing AND/OR/ACT operator
-//! that a rule needs, and names fuzzylite reserves.
+//! singletons, a singleton outside a weighted output, an output whose terms do
+//! not bound it and that has no RANGE, a `NOT (…)` under non-dual operators, a
+//! rule with both a rule weight and conclusion weights, conclusion weights in a
+//! rule whose conclusions have hedges, and names fuzzylite reserves.
 
 use super::comments::{Anchor, Placement, Setting, VarKindKey};
 use super::iec::{activation_name, fuzzylite_shape, header, hedge_name, snorm_name, tnorm_name};
@@ -30,7 +40,7 @@ use super::number;
 use super::writer::{CommentStyle, Writer};
 use crate::diag::Diagnostic;
 use crate::model::{
-    Antecedent, BinOp, Conclusion, DefuzzMethod, FclFile, FnExpr, FunctionBlock, Membership, Rule,
+    Activation, Antecedent, BinOp, Conclusion, DefuzzMethod, FclFile, FnExpr, FunctionBlock, Membership, Rule,
     RuleBlock, SNorm, Span, TNorm, Term, VarKind, Variable,
 };
 
@@ -207,33 +217,42 @@ fn write_fuzzify(w: &mut Writer, v: usize, var: &Variable, errors: &mut Vec<Diag
     w.close(0, 1, "END_FUZZIFY", anchor);
 }
 
-/// The accumulation of `var`: its own `ACCU`, or the one of the rule blocks that
-/// conclude it, which must agree.
-fn accumulation(fb: &FunctionBlock, var: &Variable) -> Result<Option<SNorm>, String> {
+/// The accumulation of `var` as the engine applies it: its own `ACCU`, else the
+/// `ACCU` of the first rule block concluding it that has one.
+fn accumulation(fb: &FunctionBlock, var: &Variable) -> Option<SNorm> {
     let own = var.defuzzify.as_ref().and_then(|d| d.accu);
-    let mut found: Option<SNorm> = own;
-    for rb in &fb.rule_blocks {
-        let Some(accu) = rb.accu else { continue };
-        let concludes = rb
-            .rules
+    own.or_else(|| {
+        fb.rule_blocks
             .iter()
-            .any(|r| r.conclusions.iter().any(|c| c.var == var.name));
-        if !concludes {
-            continue;
-        }
-        match found {
-            Some(previous) if previous != accu => {
-                return Err(format!(
-                    "`{}` is accumulated with both {} and {}; fuzzylite has one ACCU per output",
-                    var.name,
-                    snorm_name(previous),
-                    snorm_name(accu)
-                ))
-            }
-            _ => found = Some(accu),
-        }
+            .filter(|rb| {
+                rb.rules
+                    .iter()
+                    .any(|r| r.conclusions.iter().any(|c| c.var == var.name))
+            })
+            .find_map(|rb| rb.accu)
+    })
+}
+
+/// The defuzzifier of `var` as the engine applies it: its `METHOD`, else a
+/// weighted average when every term is a singleton or a Sugeno term, else COG.
+fn effective_method(var: &Variable) -> DefuzzMethod {
+    if let Some(m) = var.defuzzify.as_ref().and_then(|d| d.method) {
+        return m;
     }
-    Ok(found)
+    let sugeno = |t: &Term| {
+        matches!(
+            t.mf,
+            Membership::Singleton(_)
+                | Membership::Constant(_)
+                | Membership::Linear(_)
+                | Membership::Function { .. }
+        )
+    };
+    if !var.terms.is_empty() && var.terms.iter().all(sugeno) {
+        DefuzzMethod::WeightedAverage
+    } else {
+        DefuzzMethod::Cog
+    }
 }
 
 fn is_weighted(method: DefuzzMethod) -> bool {
@@ -253,17 +272,16 @@ fn write_defuzzify(
     let anchor = Anchor::VarBlock(0, v);
     let setting = |s| Some(Anchor::VarSetting(0, v, s));
     let where_ = var.block_span.unwrap_or(var.span);
-    let method = var
-        .defuzzify
-        .as_ref()
-        .and_then(|d| d.method)
-        .unwrap_or(DefuzzMethod::Cog);
+    let method = effective_method(var);
     w.line(0, &format!("DEFUZZIFY {}", var.name), Some(anchor));
-    match var.range {
+    // Without RANGE the model defuzzifies over the universe its terms span, which
+    // fuzzylite must be told (its default, ±inf, makes COG NaN).
+    match var.range.or_else(|| crate::validate::universe(var)) {
         Some((lo, hi)) => w.line(1, &range_line(lo, hi), setting(Setting::Range)),
+        None if is_weighted(method) && !var.lock_range => {}
         None => errors.push(Diagnostic::error(
             format!(
-                "fuzzylite needs a RANGE for the output `{}` (without one its COG is NaN)",
+                "fuzzylite needs a RANGE for the output `{}`: its terms do not bound it",
                 var.name
             ),
             where_,
@@ -293,24 +311,16 @@ fn write_defuzzify(
         &format!("METHOD : {method_name};"),
         setting(Setting::Method),
     );
-    match accumulation(fb, var) {
-        Ok(Some(accu)) => {
-            // fuzzylite spells jFuzzyLogic's SUM by its class name.
-            let name = match accu {
-                SNorm::UnboundedSum => "UnboundedSum",
-                other => snorm_name(other),
-            };
-            w.line(1, &format!("ACCU : {name};"), setting(Setting::Accu));
-        }
-        Ok(None) if !is_weighted(method) => errors.push(Diagnostic::error(
-            format!(
-                "the output `{}` has no ACCU; fuzzylite has no default accumulation, so write one",
-                var.name
-            ),
-            where_,
-        )),
-        Ok(None) => {}
-        Err(message) => errors.push(Diagnostic::error(message, where_)),
+    // The engine aggregates with MAX when nothing names an ACCU; fuzzylite needs it
+    // spelled out for the integral methods.
+    let accu = accumulation(fb, var).or((!is_weighted(method)).then_some(SNorm::Max));
+    if let Some(accu) = accu {
+        // fuzzylite spells jFuzzyLogic's SUM by its class name.
+        let name = match accu {
+            SNorm::UnboundedSum => "UnboundedSum",
+            other => snorm_name(other),
+        };
+        w.line(1, &format!("ACCU : {name};"), setting(Setting::Accu));
     }
     // LOCK before DEFAULT: fuzzylite's LOCK line resets the previous-value flag,
     // its DEFAULT line only adds to it.
@@ -485,32 +495,30 @@ fn write_rule_block(
     let anchor = Anchor::RuleBlock(0, r);
     let setting = |s| Some(Anchor::RuleSetting(0, r, s));
     w.line(0, &header("RULEBLOCK", &rb.name), Some(anchor));
-    if let Some(and) = rb.and {
-        w.line(
-            1,
-            &format!("AND : {};", tnorm_name(and)),
-            setting(Setting::And),
-        );
+    // fuzzylite has no default operators; the engine's are MIN, MAX and MIN.
+    let ops = Operators::of(rb);
+    let compound = rb.rules.iter().any(|r| has_operator(&r.antecedent));
+    if rb.and.is_some() || compound {
+        let line = format!("AND : {};", tnorm_name(ops.and));
+        w.line(1, &line, setting(Setting::And));
     }
-    if let Some(or) = rb.or {
-        w.line(
-            1,
-            &format!("OR : {};", snorm_name(or)),
-            setting(Setting::Or),
-        );
+    if rb.or.is_some() || compound {
+        let line = format!("OR : {};", snorm_name(ops.or));
+        w.line(1, &line, setting(Setting::Or));
     }
-    if let Some(act) = rb.act {
-        w.line(
-            1,
-            &format!("ACT : {};", activation_name(act)),
-            setting(Setting::Act),
-        );
+    let concludes_by_area = rb.rules.iter().flat_map(|r| &r.conclusions).any(|c| {
+        fb.variable(&c.var)
+            .is_some_and(|v| !is_weighted(effective_method(v)))
+    });
+    if rb.act.is_some() || concludes_by_area {
+        let line = format!("ACT : {};", activation_name(ops.act));
+        w.line(1, &line, setting(Setting::Act));
     }
     if !rb.enabled {
         w.line(1, "ENABLED : FALSE;", setting(Setting::Enabled));
     }
     for (k, rule) in rb.rules.iter().enumerate() {
-        match rule_lines(fb, rb, rule, k) {
+        match rule_lines(ops, rule, k) {
             Ok(lines) => {
                 for (i, line) in lines.iter().enumerate() {
                     let anchor = (i == 0).then_some(Anchor::Rule(0, r, k));
@@ -523,35 +531,54 @@ fn write_rule_block(
     w.close(0, 1, "END_RULEBLOCK", anchor);
 }
 
+/// Whether `a` contains an AND or an OR.
+fn has_operator(a: &Antecedent) -> bool {
+    match a {
+        Antecedent::Is(_) => false,
+        Antecedent::Not(inner) => has_operator(inner),
+        Antecedent::And(..) | Antecedent::Or(..) => true,
+    }
+}
+
+/// A rule block's operators as the engine applies them.
+#[derive(Debug, Clone, Copy)]
+struct Operators {
+    and: TNorm,
+    or: SNorm,
+    act: Activation,
+}
+
+impl Operators {
+    fn of(rb: &RuleBlock) -> Operators {
+        Operators {
+            and: rb.and.unwrap_or(TNorm::Min),
+            or: rb.or.unwrap_or(SNorm::Max),
+            act: rb.act.unwrap_or(Activation::Min),
+        }
+    }
+}
+
 /// One or more fuzzylite rule lines for `rule`.
-fn rule_lines(
-    fb: &FunctionBlock,
-    rb: &RuleBlock,
-    rule: &Rule,
-    k: usize,
-) -> Result<Vec<String>, String> {
+fn rule_lines(ops: Operators, rule: &Rule, k: usize) -> Result<Vec<String>, String> {
     let label = rule.label.clone().unwrap_or_else(|| (k + 1).to_string());
     if label.contains(':') {
         return Err(format!("fuzzylite cannot read the rule label `{label}`"));
     }
     let mut text = String::new();
-    lower_antecedent(&rule.antecedent, 0, rb, &mut text)?;
-    let needs_act = rule.conclusions.iter().any(|c| {
-        fb.variable(&c.var).is_some_and(|v| {
-            let method = v
-                .defuzzify
-                .as_ref()
-                .and_then(|d| d.method)
-                .unwrap_or(DefuzzMethod::Cog);
-            !is_weighted(method)
-        })
-    });
-    if needs_act && rb.act.is_none() {
+    lower_antecedent(&rule.antecedent, 0, ops, &mut text)?;
+    // The engine weighs a conclusion after its hedges (h(w·μ)·wc, the hedges
+    // carrying over to the next conclusions); fuzzylite's only weight comes
+    // before them (h(wc·μ)).
+    let scaled = rule
+        .conclusions
+        .iter()
+        .any(|c| c.weight.is_some_and(|w| w != 1.0));
+    if scaled && rule.conclusions.iter().any(|c| !c.hedges.is_empty()) {
         return Err(
-            "this rule concludes an output defuzzified by area, but its rule block sets no ACT; fuzzylite has no default activation".into(),
+            "fuzzylite cannot weigh a single conclusion of a rule whose conclusions have hedges"
+                .into(),
         );
     }
-    // Group adjacent conclusions that end up with the same weight.
     let weight_of = |c: &Conclusion| -> Result<Option<f64>, String> {
         match (rule.weight, c.weight) {
             (w, None) => Ok(w),
@@ -561,6 +588,7 @@ fn rule_lines(
             ),
         }
     };
+    // One fuzzylite rule per distinct weight, in order of first appearance.
     let mut groups: Vec<(Option<f64>, Vec<&Conclusion>)> = Vec::new();
     for c in &rule.conclusions {
         let weight = weight_of(c)?;
@@ -608,7 +636,7 @@ fn conclusion(c: &Conclusion) -> String {
 fn lower_antecedent(
     a: &Antecedent,
     negations: usize,
-    rb: &RuleBlock,
+    ops: Operators,
     out: &mut String,
 ) -> Result<(), String> {
     match a {
@@ -629,29 +657,17 @@ fn lower_antecedent(
             }
             Ok(())
         }
-        Antecedent::Not(inner) => lower_antecedent(inner, negations + 1, rb, out),
+        Antecedent::Not(inner) => lower_antecedent(inner, negations + 1, ops, out),
         Antecedent::And(l, r) | Antecedent::Or(l, r) => {
             let is_and = matches!(a, Antecedent::And(..));
             // An even number of negations cancels; an odd one swaps AND and OR.
             let negate = negations % 2 == 1;
-            if negate {
-                let dual_ok = match (rb.and, rb.or) {
-                    (Some(t), Some(s)) => dual_of_tnorm(t) == Some(s),
-                    _ => false,
-                };
-                if !dual_ok {
-                    return Err(
-                        "fuzzylite drops a rule with NOT (…) around AND/OR; it can only be rewritten by De Morgan's law when the block's AND and OR are dual (MIN/MAX, PROD/ASUM, …)".into(),
-                    );
-                }
+            if negate && dual_of_tnorm(ops.and) != Some(ops.or) {
+                return Err(
+                    "fuzzylite drops a rule with NOT (…) around AND/OR; it can only be rewritten by De Morgan's law when the block's AND and OR are dual (MIN/MAX, PROD/ASUM, …)".into(),
+                );
             }
             let op_is_and = is_and != negate;
-            if op_is_and && rb.and.is_none() {
-                return Err("this rule uses AND but its rule block sets no AND operator; fuzzylite has no default".into());
-            }
-            if !op_is_and && rb.or.is_none() {
-                return Err("this rule uses OR but its rule block sets no OR operator; fuzzylite has no default".into());
-            }
             let pending = usize::from(negate);
             let operand = |e: &Antecedent, out: &mut String| -> Result<(), String> {
                 // Negations end up on the propositions, so only AND/OR need parentheses.
@@ -662,11 +678,11 @@ fn lower_antecedent(
                 let compound = !matches!(core, Antecedent::Is(_));
                 if compound {
                     out.push('(');
-                    lower_antecedent(e, pending, rb, out)?;
+                    lower_antecedent(e, pending, ops, out)?;
                     out.push(')');
                     Ok(())
                 } else {
-                    lower_antecedent(e, pending, rb, out)
+                    lower_antecedent(e, pending, ops, out)
                 }
             };
             operand(l, out)?;
