@@ -7,11 +7,13 @@
 //! step, with hysteresis. The followed robot's state reaches the follower over a
 //! [`link`] with latency and packet loss.
 
+pub mod controller;
 pub mod link;
 pub mod reference;
 pub mod rng;
 pub mod switching;
 
+pub use controller::{C1Input, FormationController, Slot};
 pub use link::{Broadcast, DropPolicy, Link, LinkConfig};
 pub use reference::{reference_point, Offset};
 pub use switching::{Mode, Switch, SwitchConfig};
