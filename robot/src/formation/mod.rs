@@ -8,12 +8,16 @@
 //! [`link`] with latency and packet loss.
 
 pub mod controller;
+pub mod follower;
 pub mod link;
 pub mod reference;
 pub mod rng;
+pub mod stats;
 pub mod switching;
 
 pub use controller::{C1Input, FormationController, Slot};
+pub use follower::{broadcast, Follower, FollowerSpec};
 pub use link::{Broadcast, DropPolicy, Link, LinkConfig};
 pub use reference::{reference_point, Offset};
+pub use stats::{FollowerMetrics, FollowerStats, FormationMetrics};
 pub use switching::{Mode, Switch, SwitchConfig};
