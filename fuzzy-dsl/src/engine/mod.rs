@@ -341,6 +341,28 @@ impl Engine {
         self.mem.copy_from_slice(m);
         Ok(())
     }
+
+    /// The membership degree at `x` of term number `term` (in declaration order)
+    /// of input number `input`, for plots. Input-dependent terms (Linear,
+    /// Function) see the inputs of the last evaluation. `None` for a bad index.
+    pub fn input_term_degree(&self, input: usize, term: usize, x: f64) -> Option<f64> {
+        let mf = self.inputs.get(input)?.terms.get(term)?;
+        Some(mf.eval(x, 0.0, self.plot_vars()))
+    }
+
+    /// Like [`Engine::input_term_degree`], for term number `term` of output
+    /// number `output` (as [`Engine::output_index`] numbers them).
+    pub fn output_term_degree(&self, output: usize, term: usize, x: f64) -> Option<f64> {
+        let mf = self.outs.get(output)?.terms.get(term)?;
+        Some(mf.eval(x, 0.0, self.plot_vars()))
+    }
+
+    fn plot_vars(&self) -> Vars<'_> {
+        Vars {
+            inputs: &self.xin,
+            outputs: &self.mem[..self.outs.len()],
+        }
+    }
 }
 
 /// fuzzylite `Op::bound`: NaN passes through.

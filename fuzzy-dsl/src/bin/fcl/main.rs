@@ -10,6 +10,7 @@ mod export_fmu;
 mod fmt;
 mod plot;
 mod surface;
+mod svg;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
