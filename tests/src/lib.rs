@@ -20,6 +20,7 @@ pub mod instance;
 pub mod library;
 pub mod logging;
 pub mod model_description;
+pub mod sequences;
 pub mod types;
 pub mod value;
 pub mod workspace;
