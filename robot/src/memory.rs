@@ -7,20 +7,26 @@
 //! The paper's Simulink model has no such block; it is this model's addition (see
 //! `docs/robot.md`).
 //!
-//! **What.** For every ray the block outputs the closest reading seen within the
-//! last `hold` cm of wheel travel, then lets it relax back towards the live reading
-//! at `release` cm of reading per cm of travel:
+//! **What.** Each ray's output is its live reading while the ray detects
+//! something (reads less than the range). When the ray loses sight, the block keeps
+//! showing the last detection for `hold` cm of wheel travel, then releases it
+//! towards the range at `release` cm of reading per cm of travel:
 //!
 //! ```text
-//! m_i = min(e_i, h_i + release · max(0, s_i − hold))
+//! detecting (e_i < range):  m_i = e_i,  h_i = e_i,  s_i = 0
+//! otherwise:                s_i += travel
+//!                           m_i = min(e_i, max(floor, h_i + release · max(0, s_i − hold)))
 //! ```
 //!
-//! where `h_i` is the held reading and `s_i` the wheel travel since it was last
-//! refreshed; whenever the live reading is at or below the output, `h_i = e_i` and
-//! `s_i = 0`. Travel, not time, drives it, so the behaviour does not depend on the
-//! step size or the speed, and wheel travel `(|v_l| + |v_r|)/2 · dt` also counts a
-//! turn on the spot, so the memory never freezes. Side rays (non-zero angle) hold
-//! for `side_hold` cm; front rays (angle 0) for `front_hold` cm, short by default,
+//! `h_i` is the last detection and `s_i` the wheel travel since. A remembered
+//! reading is shown no closer than `floor` (20 cm, the middle of the medium zone):
+//! memory only says "something was on this side, do not turn towards it", while a
+//! live reading alone can say "close" and make the robot turn away.
+//!
+//! Travel, not time, drives the block, so its behaviour does not depend on the
+//! step size or the speed; wheel travel `(|v_l| + |v_r|)/2 · dt` also counts a turn
+//! on the spot, so the memory never freezes. Side rays (non-zero angle) hold for
+//! `side_hold` cm; front rays (angle 0) for `front_hold` cm, none by default,
 //! because a remembered obstacle ahead would keep a turning robot turning.
 
 use serde::{Deserialize, Serialize};
@@ -35,6 +41,9 @@ pub struct MemoryParams {
     pub front_hold: f64,
     /// Release slope after the hold, cm of reading per cm of wheel travel.
     pub release: f64,
+    /// A remembered reading is shown no closer than this, cm: memory says "something
+    /// was there" (the medium zone), only a live reading can say "close".
+    pub floor: f64,
 }
 
 impl Default for MemoryParams {
@@ -43,6 +52,7 @@ impl Default for MemoryParams {
             side_hold: 35.0,
             front_hold: 0.0,
             release: 1.0,
+            floor: 20.0,
         }
     }
 }
@@ -53,6 +63,7 @@ impl MemoryParams {
         side_hold: 0.0,
         front_hold: 0.0,
         release: f64::INFINITY,
+        floor: 0.0,
     };
 
     /// Checks that the parameters are non-negative and not NaN.
@@ -60,6 +71,7 @@ impl MemoryParams {
         for (name, v) in [
             ("side_hold", self.side_hold),
             ("front_hold", self.front_hold),
+            ("floor", self.floor),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(format!("{name} must be finite and >= 0, got {v}"));
@@ -100,13 +112,14 @@ impl MemoryParams {
         }
     }
 
-    /// One step: `raw` live readings, `angles_deg` the rays' angles, `travel` the wheel
-    /// travel (cm) since the previous step. Updates `state` and writes the processed
-    /// readings to `out`. All slices have one entry per ray.
+    /// One step: `raw` live readings of rays with range `range`, `angles_deg` the rays'
+    /// angles, `travel` the wheel travel (cm) since the previous step. Updates `state`
+    /// and writes the processed readings to `out`. All slices have one entry per ray.
     pub fn step(
         &self,
         state: &mut MemoryState,
         angles_deg: &[f64],
+        range: f64,
         raw: &[f64],
         travel: f64,
         out: &mut [f64],
@@ -117,6 +130,12 @@ impl MemoryParams {
             0.0
         };
         for i in 0..out.len() {
+            if raw[i] < range {
+                state.held[i] = raw[i];
+                state.since[i] = 0.0;
+                out[i] = raw[i];
+                continue;
+            }
             let hold = self.hold_for(angles_deg[i]);
             state.since[i] += travel;
             let relaxed = if state.since[i] <= hold {
@@ -124,13 +143,7 @@ impl MemoryParams {
             } else {
                 state.held[i] + self.release * (state.since[i] - hold)
             };
-            if raw[i] <= relaxed {
-                state.held[i] = raw[i];
-                state.since[i] = 0.0;
-                out[i] = raw[i];
-            } else {
-                out[i] = relaxed;
-            }
+            out[i] = raw[i].min(relaxed.max(self.floor));
         }
     }
 }
@@ -143,7 +156,7 @@ mod tests {
 
     fn run(p: &MemoryParams, st: &mut MemoryState, raw: [f64; 3], travel: f64) -> [f64; 3] {
         let mut out = [0.0; 3];
-        p.step(st, &ANGLES, &raw, travel, &mut out);
+        p.step(st, &ANGLES, 30.0, &raw, travel, &mut out);
         out
     }
 
@@ -153,43 +166,52 @@ mod tests {
             side_hold: 10.0,
             front_hold: 0.0,
             release: 2.0,
+            floor: 0.0,
         };
         let mut st = MemoryState::new(3, 30.0);
         assert_eq!(
             run(&p, &mut st, [12.0, 12.0, 30.0], 1.0),
             [12.0, 12.0, 30.0]
         );
-        // The wall disappears: the side ray holds 12 for 10 cm, the front lets go
+        // While detecting, the output follows the live reading, up or down.
+        assert_eq!(
+            run(&p, &mut st, [14.0, 13.0, 30.0], 1.0),
+            [14.0, 13.0, 30.0]
+        );
+        // The wall disappears: the side ray holds 14 for 10 cm, the front lets go
         // at once (hold 0, 2 cm per cm).
         assert_eq!(
             run(&p, &mut st, [30.0, 30.0, 30.0], 4.0),
-            [12.0, 20.0, 30.0]
+            [14.0, 21.0, 30.0]
         );
         assert_eq!(
             run(&p, &mut st, [30.0, 30.0, 30.0], 6.0),
-            [12.0, 30.0, 30.0]
+            [14.0, 30.0, 30.0]
         );
-        // 3 cm past the hold: 12 + 2·3 = 18.
+        // 3 cm past the hold: 14 + 2·3 = 20.
         assert_eq!(
             run(&p, &mut st, [30.0, 30.0, 30.0], 3.0),
-            [18.0, 30.0, 30.0]
+            [20.0, 30.0, 30.0]
         );
-        // A closer reading refreshes immediately.
+        // A new detection, even a farther one, replaces the memory at once.
         assert_eq!(
-            run(&p, &mut st, [15.0, 30.0, 30.0], 1.0),
-            [15.0, 30.0, 30.0]
+            run(&p, &mut st, [25.0, 30.0, 30.0], 1.0),
+            [25.0, 30.0, 30.0]
         );
         assert_eq!(st.since[0], 0.0);
         // Standing still keeps the memory.
         assert_eq!(
             run(&p, &mut st, [30.0, 30.0, 30.0], 0.0),
-            [15.0, 30.0, 30.0]
+            [25.0, 30.0, 30.0]
         );
     }
 
     #[test]
     fn step_size_independent() {
-        let p = MemoryParams::default();
+        let p = MemoryParams {
+            floor: 0.0,
+            ..MemoryParams::default()
+        };
         let mut a = MemoryState::new(3, 30.0);
         let mut b = MemoryState::new(3, 30.0);
         run(&p, &mut a, [10.0, 10.0, 10.0], 0.0);
@@ -205,6 +227,35 @@ mod tests {
         assert!(
             (one[0] - 15.0).abs() < 1e-9,
             "35 cm hold then 5 cm at 1 cm/cm"
+        );
+    }
+
+    #[test]
+    fn floor_limits_only_remembered_readings() {
+        let p = MemoryParams::default();
+        let mut st = MemoryState::new(3, 30.0);
+        // Live close readings pass through.
+        assert_eq!(run(&p, &mut st, [8.0, 8.0, 8.0], 1.0), [8.0, 8.0, 8.0]);
+        // Remembered, every ray shows the floor (20), never the 8 it saw.
+        assert_eq!(
+            run(&p, &mut st, [30.0, 30.0, 30.0], 5.0),
+            [20.0, 20.0, 20.0]
+        );
+        // The front (no hold, 1 cm per cm) has let go after 8 + 5 + 17 = 30; the
+        // sides still hold.
+        assert_eq!(
+            run(&p, &mut st, [30.0, 30.0, 30.0], 17.0),
+            [20.0, 30.0, 20.0]
+        );
+        // After 35 cm the sides release: 8 + 1·(40 − 35) = 13 < floor, still 20.
+        assert_eq!(
+            run(&p, &mut st, [30.0, 30.0, 30.0], 18.0),
+            [20.0, 30.0, 20.0]
+        );
+        // 8 + 1·(57 − 35) = 30.
+        assert_eq!(
+            run(&p, &mut st, [30.0, 30.0, 30.0], 17.0),
+            [30.0, 30.0, 30.0]
         );
     }
 

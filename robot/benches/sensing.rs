@@ -1,0 +1,67 @@
+//! Ray casting against N random segments: brute force against the uniform grid.
+//!
+//! `cargo bench -p robot --bench sensing` prints ns per three-ray reading for each
+//! N and index; the crossover sets `obstacles::GRID_THRESHOLD`.
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use robot::geometry::Segment;
+use robot::kinematics::Pose;
+use robot::obstacles::{IndexKind, ObstacleMap};
+use robot::sensors::SensorParams;
+
+fn splitmix(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    (z ^ (z >> 31)) as f64 / u64::MAX as f64
+}
+
+/// `n` segments of 10-60 cm at a density of about one per 60 × 60 cm.
+fn field(n: usize, seed: u64) -> Vec<Segment> {
+    let mut s = seed;
+    let side = 60.0 * (n as f64).sqrt();
+    (0..n)
+        .map(|_| {
+            let (x, y) = (splitmix(&mut s) * side, splitmix(&mut s) * side);
+            let a = splitmix(&mut s) * std::f64::consts::TAU;
+            let l = 10.0 + 50.0 * splitmix(&mut s);
+            Segment::new(x, y, x + l * a.cos(), y + l * a.sin())
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let sensors = SensorParams::default();
+    let mut group = c.benchmark_group("three_rays");
+    for n in [6usize, 16, 32, 48, 64, 128, 1024, 8192] {
+        let segs = field(n, n as u64);
+        let side = 60.0 * (n as f64).sqrt();
+        let mut s = 99;
+        let poses: Vec<Pose> = (0..256)
+            .map(|_| {
+                Pose::new(
+                    splitmix(&mut s) * side,
+                    splitmix(&mut s) * side,
+                    splitmix(&mut s) * std::f64::consts::TAU,
+                )
+            })
+            .collect();
+        for (label, kind) in [("brute", IndexKind::BruteForce), ("grid", IndexKind::Grid)] {
+            let map = ObstacleMap::with_index(segs.clone(), kind);
+            let mut out = [0.0; 3];
+            let mut i = 0;
+            group.bench_with_input(BenchmarkId::new(label, n), &map, |b, map| {
+                b.iter(|| {
+                    i = (i + 1) & 255;
+                    sensors.measure(map, &[], &poses[i], &mut out);
+                    black_box(out[1])
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

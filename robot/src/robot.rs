@@ -1,0 +1,245 @@
+//! The complete robot of the paper's fig. 1: distance sensors → sensor memory →
+//! position and direction → navigation controller → WMR dynamics.
+//!
+//! [`Robot`] holds the parameters and the compiled controller; everything that
+//! changes over time is in [`RobotState`] (serde-serializable), so one step is
+//! `robot.step(&mut state, …)` and saving or restoring a run is copying the state.
+
+use crate::controller::{FuzzyNavigator, Navigator, NAVIGATION_FCL};
+use crate::geometry::Disc;
+use crate::kinematics::{KinematicsParams, Pose, Rates};
+use crate::memory::{MemoryParams, MemoryState};
+use crate::obstacles::ObstacleMap;
+use crate::position::{position_direction, Bearing};
+use crate::reactive::{NavInput, ReactiveParams};
+use crate::sensors::SensorParams;
+use serde::{Deserialize, Serialize};
+
+/// Which controller drives the wheels.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum ControllerSpec {
+    /// The fuzzy controller compiled from FCL source.
+    Fuzzy {
+        /// The FCL text.
+        rules: String,
+        /// Where it came from (a file name, or `navigation.fcl` for the bundled one),
+        /// used in diagnostics.
+        origin: String,
+    },
+    /// The reactive baseline.
+    Reactive(ReactiveParams),
+}
+
+impl Default for ControllerSpec {
+    fn default() -> Self {
+        ControllerSpec::Fuzzy {
+            rules: NAVIGATION_FCL.to_string(),
+            origin: "navigation.fcl".to_string(),
+        }
+    }
+}
+
+/// Everything that defines a robot except its state.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct RobotConfig {
+    /// Wheel base, body radius, speed limit, integrator.
+    pub kinematics: KinematicsParams,
+    /// Ray angles and range.
+    pub sensors: SensorParams,
+    /// The sensor memory in front of the controller.
+    pub memory: MemoryParams,
+    /// The controller.
+    pub controller: ControllerSpec,
+}
+
+/// The time-varying state of one robot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobotState {
+    /// Pose.
+    pub pose: Pose,
+    /// Sensor memory.
+    pub memory: MemoryState,
+    /// Wheel travel of the previous step, cm (feeds the memory).
+    pub travel: f64,
+}
+
+/// Every signal of one step, at the step's start time (for logs, FMU outputs, CSV).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Signals {
+    /// Live ray readings e1…en, cm.
+    pub raw: Vec<f64>,
+    /// Readings after the sensor memory, cm.
+    pub memory: Vec<f64>,
+    /// The controller's input (grouped, remembered readings; Δd; Δθ).
+    pub nav: NavInput,
+    /// P&D outputs.
+    pub bearing: Bearing,
+    /// Commanded left wheel speed after the limit, cm/s.
+    pub v_left: f64,
+    /// Commanded right wheel speed after the limit, cm/s.
+    pub v_right: f64,
+    /// ẋ, ẏ, θ̇ at the step's start.
+    pub rates: Rates,
+}
+
+/// A robot: parameters plus its compiled controller.
+#[derive(Debug)]
+pub struct Robot {
+    config: RobotConfig,
+    navigator: Navigator,
+}
+
+impl Robot {
+    /// Builds a robot, compiling its controller. Errors name the bad parameter or
+    /// carry the FCL diagnostics.
+    pub fn new(config: RobotConfig) -> Result<Robot, String> {
+        validate(&config)?;
+        let navigator = match &config.controller {
+            ControllerSpec::Fuzzy { rules, origin } => {
+                Navigator::Fuzzy(FuzzyNavigator::from_fcl(rules, origin)?)
+            }
+            ControllerSpec::Reactive(p) => Navigator::Reactive(*p),
+        };
+        Ok(Robot { config, navigator })
+    }
+
+    /// A robot driven by an already built `navigator` (the controller named in
+    /// `config` is not compiled; the other parameters are checked).
+    pub fn with_navigator(config: RobotConfig, navigator: Navigator) -> Result<Robot, String> {
+        validate(&config)?;
+        Ok(Robot { config, navigator })
+    }
+
+    /// The parameters.
+    pub fn config(&self) -> &RobotConfig {
+        &self.config
+    }
+
+    /// The state at the start of a run.
+    pub fn initial_state(&self, start: Pose) -> RobotState {
+        RobotState {
+            pose: start,
+            memory: MemoryState::new(self.config.sensors.count(), self.config.sensors.range),
+            travel: 0.0,
+        }
+    }
+
+    /// A signal buffer sized for this robot.
+    pub fn signals(&self) -> Signals {
+        let n = self.config.sensors.count();
+        Signals {
+            raw: vec![0.0; n],
+            memory: vec![0.0; n],
+            ..Signals::default()
+        }
+    }
+
+    /// The body as a disc (what other robots' rays see).
+    pub fn body(&self, state: &RobotState) -> Disc {
+        Disc {
+            center: state.pose.position(),
+            radius: self.config.kinematics.radius,
+        }
+    }
+
+    /// Runs the sensing and control part at the current pose, filling `sig` and
+    /// updating the memory, but does not move: returns the wheel speeds.
+    pub fn control(
+        &mut self,
+        state: &mut RobotState,
+        map: &ObstacleMap,
+        discs: &[Disc],
+        target: [f64; 2],
+        sig: &mut Signals,
+    ) -> (f64, f64) {
+        let c = &self.config;
+        c.sensors.measure(map, discs, &state.pose, &mut sig.raw);
+        c.memory.step(
+            &mut state.memory,
+            &c.sensors.angles_deg,
+            c.sensors.range,
+            &sig.raw,
+            state.travel,
+            &mut sig.memory,
+        );
+        let [left, front, right] = c.sensors.group(&sig.memory);
+        sig.bearing = position_direction(&state.pose, target[0], target[1]);
+        sig.nav = NavInput {
+            left,
+            front,
+            right,
+            delta_d: sig.bearing.delta_d,
+            delta_theta: sig.bearing.delta_theta,
+        };
+        let (vl, vr) = self
+            .navigator
+            .command(&sig.nav, c.sensors.range, c.kinematics.wheel_base);
+        sig.v_left = c.kinematics.clamp_speed(vl);
+        sig.v_right = c.kinematics.clamp_speed(vr);
+        sig.rates = c.kinematics.rates(&state.pose, sig.v_left, sig.v_right);
+        (sig.v_left, sig.v_right)
+    }
+
+    /// One full step of `dt` seconds towards `target`, seeing `map` and the `discs`
+    /// of other robots. `sig` receives the signals at the step's start.
+    pub fn step(
+        &mut self,
+        state: &mut RobotState,
+        map: &ObstacleMap,
+        discs: &[Disc],
+        target: [f64; 2],
+        dt: f64,
+        sig: &mut Signals,
+    ) {
+        let (vl, vr) = self.control(state, map, discs, target, sig);
+        self.advance(state, vl, vr, dt);
+    }
+
+    /// Moves the robot for `dt` seconds at wheel speeds `(vl, vr)` (the kinematics
+    /// block alone), recording the wheel travel for the memory.
+    pub fn advance(&self, state: &mut RobotState, vl: f64, vr: f64, dt: f64) {
+        let k = &self.config.kinematics;
+        state.pose = k.step(&state.pose, vl, vr, dt);
+        state.travel = wheel_travel(k.clamp_speed(vl), k.clamp_speed(vr), dt);
+    }
+}
+
+/// Checks the kinematics, sensor and memory parameters.
+pub fn validate(config: &RobotConfig) -> Result<(), String> {
+    let k = &config.kinematics;
+    if !(k.wheel_base.is_finite() && k.wheel_base > 0.0) {
+        return Err(format!("wheel_base must be > 0 cm, got {}", k.wheel_base));
+    }
+    if !(k.radius.is_finite() && k.radius >= 0.0) {
+        return Err(format!("radius must be >= 0 cm, got {}", k.radius));
+    }
+    if k.max_wheel_speed.is_nan() || k.max_wheel_speed <= 0.0 {
+        return Err(format!(
+            "max_wheel_speed must be > 0 cm/s, got {}",
+            k.max_wheel_speed
+        ));
+    }
+    config.sensors.validate()?;
+    config.memory.validate()?;
+    Ok(())
+}
+
+/// Wheel travel `(|v_l| + |v_r|)/2 · dt` in cm: what drives the sensor memory.
+pub fn wheel_travel(v_left: f64, v_right: f64, dt: f64) -> f64 {
+    0.5 * (v_left.abs() + v_right.abs()) * dt
+}
+
+/// A robot's default configuration with the reactive baseline controller and a
+/// short (5 cm side, 0 cm front) sensor memory.
+pub fn reactive_config() -> RobotConfig {
+    RobotConfig {
+        memory: MemoryParams {
+            side_hold: 5.0,
+            front_hold: 0.0,
+            release: 1.0,
+            floor: 0.0,
+        },
+        controller: ControllerSpec::Reactive(ReactiveParams::default()),
+        ..RobotConfig::default()
+    }
+}

@@ -1,0 +1,396 @@
+//! The run loop: robots stepping together in one obstacle map.
+//!
+//! Every step, each robot senses the obstacles and the other robots' bodies (as
+//! they were at the step's start, so the result does not depend on robot order),
+//! then all move. After the move the loop updates each robot's statistics:
+//!
+//! * **clearance**: distance from the body's edge to the nearest segment or other
+//!   body; its minimum over the run is `min_clearance_cm`;
+//! * **collisions**: the body touching a segment or another body (clearance ≤ 0),
+//!   counted as events: a contact that lasts several steps counts once. The model
+//!   has no contact forces: a colliding robot is not stopped;
+//! * **path length**: the sum of the step chords;
+//! * **arrival**: the first time the centre is within [`ARRIVAL_RADIUS`] of the target.
+//!
+//! The run ends when every robot has arrived, or at `t_max`.
+
+use crate::geometry::Disc;
+use crate::kinematics::Pose;
+use crate::metrics::{Metrics, RobotMetrics};
+use crate::obstacles::ObstacleMap;
+use crate::robot::{Robot, RobotState, Signals};
+use crate::scenario::{RobotSpec, Scenario};
+
+/// Arrival tolerance, cm.
+pub const ARRIVAL_RADIUS: f64 = 5.0;
+
+/// Per-robot statistics of a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotStats {
+    /// Collision events with segments.
+    pub obstacle_collisions: u32,
+    /// Collision events with other robots.
+    pub robot_collisions: u32,
+    /// Whether the body touches something now.
+    pub in_contact: bool,
+    /// Minimum clearance so far, cm (`INFINITY` when there was nothing to clear).
+    pub min_clearance: f64,
+    /// Distance travelled, cm.
+    pub path_length: f64,
+    /// Time of arrival within [`ARRIVAL_RADIUS`], s.
+    pub arrived_at: Option<f64>,
+}
+
+impl Default for RobotStats {
+    fn default() -> Self {
+        RobotStats {
+            obstacle_collisions: 0,
+            robot_collisions: 0,
+            in_contact: false,
+            min_clearance: f64::INFINITY,
+            path_length: 0.0,
+            arrived_at: None,
+        }
+    }
+}
+
+impl RobotStats {
+    /// All collision events.
+    pub fn collisions(&self) -> u32 {
+        self.obstacle_collisions + self.robot_collisions
+    }
+}
+
+/// The columns of a trace: `t, x, y, theta, e1..en, delta_d, delta_theta, v_l, v_r`,
+/// then the memory outputs `m1..mn`.
+pub fn trace_columns(n_rays: usize) -> Vec<String> {
+    let mut c: Vec<String> = ["t", "x", "y", "theta"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    c.extend((1..=n_rays).map(|i| format!("e{i}")));
+    c.extend(
+        ["delta_d", "delta_theta", "v_l", "v_r"]
+            .iter()
+            .map(|s| s.to_string()),
+    );
+    c.extend((1..=n_rays).map(|i| format!("m{i}")));
+    c
+}
+
+/// A recorded time series, one row per step (flat, row-major).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Trace {
+    /// Column names, see [`trace_columns`].
+    pub columns: Vec<String>,
+    /// Row-major values.
+    pub values: Vec<f64>,
+}
+
+impl Trace {
+    /// The rows.
+    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
+        self.values.chunks(self.columns.len().max(1))
+    }
+
+    fn push(&mut self, t: f64, pose: &Pose, sig: &Signals) {
+        self.values.extend([t, pose.x, pose.y, pose.theta]);
+        self.values.extend_from_slice(&sig.raw);
+        self.values.extend([
+            sig.bearing.delta_d,
+            sig.bearing.delta_theta,
+            sig.v_left,
+            sig.v_right,
+        ]);
+        self.values.extend_from_slice(&sig.memory);
+    }
+}
+
+/// One robot in a simulation.
+#[derive(Debug)]
+pub struct SimRobot {
+    /// Name from the scenario.
+    pub name: String,
+    /// Start pose.
+    pub start: Pose,
+    /// The robot (parameters and controller).
+    pub robot: Robot,
+    /// Its state.
+    pub state: RobotState,
+    /// Where it is going, cm.
+    pub target: [f64; 2],
+    /// Statistics so far.
+    pub stats: RobotStats,
+    /// Signals of the last step.
+    pub signals: Signals,
+    /// The recorded trace (when recording).
+    pub trace: Option<Trace>,
+}
+
+/// A running simulation.
+#[derive(Debug)]
+pub struct Simulation {
+    /// Scenario name.
+    pub name: String,
+    /// The obstacles.
+    pub map: ObstacleMap,
+    /// Step size, s.
+    pub dt: f64,
+    /// Time limit, s.
+    pub t_max: f64,
+    /// Current time, s.
+    pub t: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// The robots.
+    pub robots: Vec<SimRobot>,
+    discs: Vec<Disc>,
+}
+
+impl Simulation {
+    /// Builds a simulation of `scenario`; with `record`, every step is traced.
+    pub fn new(scenario: &Scenario, record: bool) -> Result<Simulation, String> {
+        Simulation::with_builder(scenario, record, |spec| Robot::new(spec.config.clone()))
+    }
+
+    /// Like [`Simulation::new`], with `build` making each robot from its spec (to
+    /// swap in another controller).
+    pub fn with_builder(
+        scenario: &Scenario,
+        record: bool,
+        mut build: impl FnMut(&RobotSpec) -> Result<Robot, String>,
+    ) -> Result<Simulation, String> {
+        let mut robots = Vec::with_capacity(scenario.robots.len());
+        for spec in &scenario.robots {
+            let robot = build(spec).map_err(|e| format!("robot `{}`: {e}", spec.name))?;
+            let state = robot.initial_state(spec.start);
+            let trace = record.then(|| Trace {
+                columns: trace_columns(spec.config.sensors.count()),
+                values: Vec::new(),
+            });
+            robots.push(SimRobot {
+                name: spec.name.clone(),
+                start: spec.start,
+                signals: robot.signals(),
+                robot,
+                state,
+                target: scenario.target,
+                stats: RobotStats::default(),
+                trace,
+            });
+        }
+        let mut sim = Simulation {
+            name: scenario.name.clone(),
+            map: ObstacleMap::new(scenario.obstacles.clone()),
+            dt: scenario.dt,
+            t_max: scenario.t_max,
+            t: 0.0,
+            steps: 0,
+            discs: Vec::with_capacity(robots.len()),
+            robots,
+        };
+        sim.update_stats();
+        Ok(sim)
+    }
+
+    /// Whether every robot has arrived.
+    pub fn all_arrived(&self) -> bool {
+        self.robots.iter().all(|r| r.stats.arrived_at.is_some())
+    }
+
+    /// Whether the run is over (all arrived, or the time limit reached).
+    pub fn finished(&self) -> bool {
+        self.all_arrived() || self.t >= self.t_max - 1e-9 * self.dt
+    }
+
+    /// Advances every robot by one step.
+    pub fn step(&mut self) {
+        self.discs.clear();
+        self.discs
+            .extend(self.robots.iter().map(|r| r.robot.body(&r.state)));
+        for (i, r) in self.robots.iter_mut().enumerate() {
+            let others: &[Disc] = if self.discs.len() > 1 {
+                // Every disc but this robot's own: swap it to the end temporarily.
+                let last = self.discs.len() - 1;
+                self.discs.swap(i, last);
+                &self.discs[..last]
+            } else {
+                &[]
+            };
+            let (vl, vr) =
+                r.robot
+                    .control(&mut r.state, &self.map, others, r.target, &mut r.signals);
+            if self.discs.len() > 1 {
+                let last = self.discs.len() - 1;
+                self.discs.swap(i, last);
+            }
+            if let Some(trace) = &mut r.trace {
+                trace.push(self.t, &r.state.pose, &r.signals);
+            }
+            let before = r.state.pose.position();
+            r.robot.advance(&mut r.state, vl, vr, self.dt);
+            r.stats.path_length += (r.state.pose.position() - before).norm();
+        }
+        self.steps += 1;
+        self.t = self.steps as f64 * self.dt;
+        self.update_stats();
+    }
+
+    fn update_stats(&mut self) {
+        for i in 0..self.robots.len() {
+            let p = self.robots[i].state.pose.position();
+            let radius = self.robots[i].robot.config().kinematics.radius;
+            let wall = self.map.nearest_distance(p) - radius;
+            let mut other = f64::INFINITY;
+            for (j, o) in self.robots.iter().enumerate() {
+                if j != i {
+                    let d = (o.state.pose.position() - p).norm()
+                        - radius
+                        - o.robot.config().kinematics.radius;
+                    other = other.min(d);
+                }
+            }
+            let r = &mut self.robots[i];
+            let s = &mut r.stats;
+            let touching_wall = wall <= 0.0;
+            let touching_robot = other <= 0.0;
+            if !s.in_contact {
+                if touching_wall {
+                    s.obstacle_collisions += 1;
+                }
+                if touching_robot {
+                    s.robot_collisions += 1;
+                }
+            }
+            s.in_contact = touching_wall || touching_robot;
+            s.min_clearance = s.min_clearance.min(wall).min(other);
+            if s.arrived_at.is_none() {
+                let d = (p - nalgebra::Point2::new(r.target[0], r.target[1])).norm();
+                if d <= ARRIVAL_RADIUS {
+                    s.arrived_at = Some(self.t);
+                }
+            }
+        }
+    }
+
+    /// Runs to the end and returns the metrics.
+    pub fn run(&mut self) -> Metrics {
+        while !self.finished() {
+            self.step();
+        }
+        self.metrics()
+    }
+
+    /// The metrics of the run so far.
+    pub fn metrics(&self) -> Metrics {
+        let robots: Vec<RobotMetrics> = self
+            .robots
+            .iter()
+            .map(|r| {
+                let p = r.state.pose;
+                RobotMetrics {
+                    name: r.name.clone(),
+                    reached: r.stats.arrived_at.is_some() && r.stats.collisions() == 0,
+                    collisions: r.stats.collisions(),
+                    min_clearance_cm: r
+                        .stats
+                        .min_clearance
+                        .is_finite()
+                        .then_some(r.stats.min_clearance),
+                    path_length_cm: r.stats.path_length,
+                    final_pose: [p.x, p.y, p.theta.to_degrees()],
+                }
+            })
+            .collect();
+        let time_s = if self.all_arrived() {
+            self.robots
+                .iter()
+                .filter_map(|r| r.stats.arrived_at)
+                .fold(0.0, f64::max)
+        } else {
+            self.t
+        };
+        Metrics {
+            name: self.name.clone(),
+            reached: robots.iter().all(|r| r.reached),
+            time_s,
+            robots,
+            formation_rms_cm: None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scenario(text: &str) -> Scenario {
+        Scenario::parse(text, "t.toml", None).unwrap()
+    }
+
+    #[test]
+    fn a_lasting_contact_counts_once() {
+        // The robot starts with its body over a wall and sits there (target here).
+        let s = scenario(
+            "name = \"c\"\ndt = 0.1\nt_max = 2.0\ntarget = [0.0, 0.0]\nobstacles = [[-10.0, 3.0, 10.0, 3.0]]\n[[robots]]\nname = \"r\"\nstart = [0.0, 0.0, 0.0]\n",
+        );
+        let mut sim = Simulation::new(&s, false).unwrap();
+        for _ in 0..10 {
+            sim.step();
+        }
+        let st = &sim.robots[0].stats;
+        assert_eq!(st.obstacle_collisions, 1);
+        assert!(
+            st.min_clearance <= -2.0 + 1e-9,
+            "{}",
+            st.min_clearance
+        );
+        let m = sim.metrics();
+        assert!(
+            !m.reached && !m.robots[0].reached,
+            "a collision spoils arrival"
+        );
+        assert_eq!(m.robots[0].collisions, 1);
+    }
+
+    #[test]
+    fn arrival_ends_the_run_and_records_the_path() {
+        let s = scenario(
+            "name = \"a\"\ndt = 0.05\nt_max = 100.0\ntarget = [0.0, 100.0]\n[[robots]]\nname = \"r\"\nstart = [0.0, 0.0, 0.0]\n",
+        );
+        let mut sim = Simulation::new(&s, true).unwrap();
+        let m = sim.run();
+        assert!(m.reached, "{m:?}");
+        assert!(m.time_s > 5.0 && m.time_s < 20.0, "{}", m.time_s);
+        let r = &m.robots[0];
+        assert!(
+            (r.path_length_cm - 95.0).abs() < 1.0,
+            "{}",
+            r.path_length_cm
+        );
+        assert_eq!(r.min_clearance_cm, None, "nothing to clear");
+        let trace = sim.robots[0].trace.as_ref().unwrap();
+        assert_eq!(trace.rows().count() as u64, sim.steps);
+        assert_eq!(trace.columns[..4], ["t", "x", "y", "theta"]);
+    }
+
+    #[test]
+    fn robots_see_and_touch_each_other() {
+        // Two robots facing each other, 40 cm apart, targets behind each other.
+        let s = scenario(
+            "name = \"two\"\ndt = 0.05\nt_max = 0.05\ntarget = [0.0, 300.0]\n[[robots]]\nname = \"a\"\nstart = [0.0, 0.0, 0.0]\n[[robots]]\nname = \"b\"\nstart = [0.0, 20.0, 180.0]\n",
+        );
+        let mut sim = Simulation::new(&s, false).unwrap();
+        sim.step();
+        // a's front ray sees b's disc at 20 − 5 = 15 cm, and b sees a.
+        assert!((sim.robots[0].signals.raw[1] - 15.0).abs() < 1e-9);
+        assert!((sim.robots[1].signals.raw[1] - 15.0).abs() < 1e-9);
+        assert_eq!(sim.robots[0].stats.robot_collisions, 0);
+        let s = scenario(
+            "name = \"two\"\ndt = 0.05\nt_max = 0.05\ntarget = [0.0, 300.0]\n[[robots]]\nname = \"a\"\nstart = [0.0, 0.0, 0.0]\n[[robots]]\nname = \"b\"\nstart = [0.0, 9.0, 180.0]\n",
+        );
+        let sim = Simulation::new(&s, false).unwrap();
+        assert_eq!(sim.robots[0].stats.robot_collisions, 1);
+        assert_eq!(sim.robots[1].stats.robot_collisions, 1);
+    }
+}

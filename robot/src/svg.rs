@@ -1,0 +1,380 @@
+//! SVG figures in the style of the paper's figs 15-20: obstacles in black, the first
+//! robot's path solid blue, other robots' paths dashed red, start and target marked,
+//! equal-scale axes in cm with a grid.
+
+use crate::geometry::Segment;
+use crate::sim::Simulation;
+use std::fmt::Write;
+
+/// One robot's path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathLine {
+    /// Legend label.
+    pub name: String,
+    /// Points `[x, y]` in cm.
+    pub points: Vec<[f64; 2]>,
+    /// Dashed red (a follower) instead of solid blue.
+    pub dashed: bool,
+}
+
+/// Everything a figure shows.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Figure {
+    /// Title above the plot.
+    pub title: String,
+    /// Segment obstacles.
+    pub obstacles: Vec<Segment>,
+    /// Target points.
+    pub targets: Vec<[f64; 2]>,
+    /// Paths; each path's first point is drawn as its start.
+    pub paths: Vec<PathLine>,
+    /// Robot body radius, cm (the final pose is drawn as a circle of this radius).
+    pub body_radius: f64,
+}
+
+impl Figure {
+    /// The figure of a recorded simulation (robots without a trace show only their
+    /// start and end).
+    pub fn from_simulation(sim: &Simulation) -> Figure {
+        let paths = sim
+            .robots
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let mut points: Vec<[f64; 2]> = match &r.trace {
+                    Some(t) => t.rows().map(|row| [row[1], row[2]]).collect(),
+                    None => vec![[r.start.x, r.start.y]],
+                };
+                points.push([r.state.pose.x, r.state.pose.y]);
+                PathLine {
+                    name: r.name.clone(),
+                    points,
+                    dashed: i > 0,
+                }
+            })
+            .collect();
+        let mut targets: Vec<[f64; 2]> = Vec::new();
+        for r in &sim.robots {
+            if !targets.contains(&r.target) {
+                targets.push(r.target);
+            }
+        }
+        Figure {
+            title: sim.name.clone(),
+            obstacles: sim.map.segments().to_vec(),
+            targets,
+            paths,
+            body_radius: sim
+                .robots
+                .first()
+                .map_or(5.0, |r| r.robot.config().kinematics.radius),
+        }
+    }
+
+    /// Renders the SVG document.
+    pub fn render(&self) -> String {
+        let mut xs: Vec<f64> = Vec::new();
+        let mut ys: Vec<f64> = Vec::new();
+        for s in &self.obstacles {
+            xs.extend([s.a.x, s.b.x]);
+            ys.extend([s.a.y, s.b.y]);
+        }
+        for t in &self.targets {
+            xs.push(t[0]);
+            ys.push(t[1]);
+        }
+        for p in &self.paths {
+            for q in &p.points {
+                xs.push(q[0]);
+                ys.push(q[1]);
+            }
+        }
+        let finite = |v: &Vec<f64>| {
+            v.iter()
+                .copied()
+                .filter(|x| x.is_finite())
+                .collect::<Vec<_>>()
+        };
+        let (xs, ys) = (finite(&xs), finite(&ys));
+        let lo_hi = |v: &[f64]| {
+            if v.is_empty() {
+                (-100.0, 100.0)
+            } else {
+                let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                (lo, hi)
+            }
+        };
+        let (x0, x1) = lo_hi(&xs);
+        let (y0, y1) = lo_hi(&ys);
+        let span = (x1 - x0).max(y1 - y0).max(50.0);
+        let step = nice_step(span / 8.0);
+        let pad = 0.5 * step;
+        let (x0, x1) = (
+            ((x0 - pad) / step).floor() * step,
+            ((x1 + pad) / step).ceil() * step,
+        );
+        let (y0, y1) = (
+            ((y0 - pad) / step).floor() * step,
+            ((y1 + pad) / step).ceil() * step,
+        );
+
+        // Equal scale: the longer side gets 640 px.
+        let scale = 640.0 / (x1 - x0).max(y1 - y0);
+        let (pw, ph) = ((x1 - x0) * scale, (y1 - y0) * scale);
+        let (ml, mt, mr, mb) = (70.0, 40.0, 20.0, 55.0);
+        let (w, h) = (ml + pw + mr, mt + ph + mb);
+        let px = |x: f64| ml + (x - x0) * scale;
+        let py = |y: f64| mt + (y1 - y) * scale;
+
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.1} {h:.1}" font-family="Helvetica, Arial, sans-serif" font-size="12">"#
+        );
+        let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
+            ml + pw / 2.0,
+            escape(&self.title)
+        );
+        // Grid and ticks.
+        let _ = writeln!(s, r##"<g stroke="#dddddd" stroke-width="1">"##);
+        let mut gx = x0;
+        while gx <= x1 + 1e-9 {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{0:.1}" y1="{1:.1}" x2="{0:.1}" y2="{2:.1}"/>"#,
+                px(gx),
+                mt,
+                mt + ph
+            );
+            gx += step;
+        }
+        let mut gy = y0;
+        while gy <= y1 + 1e-9 {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{1:.1}" y1="{0:.1}" x2="{2:.1}" y2="{0:.1}"/>"#,
+                py(gy),
+                ml,
+                ml + pw
+            );
+            gy += step;
+        }
+        let _ = writeln!(s, "</g>");
+        let _ = writeln!(
+            s,
+            r#"<rect x="{ml}" y="{mt}" width="{pw:.1}" height="{ph:.1}" fill="none" stroke="black"/>"#
+        );
+        let mut gx = x0;
+        while gx <= x1 + 1e-9 {
+            let _ = writeln!(
+                s,
+                r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
+                px(gx),
+                mt + ph + 16.0,
+                fmt_tick(gx)
+            );
+            gx += step;
+        }
+        let mut gy = y0;
+        while gy <= y1 + 1e-9 {
+            let _ = writeln!(
+                s,
+                r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
+                ml - 6.0,
+                py(gy) + 4.0,
+                fmt_tick(gy)
+            );
+            gy += step;
+        }
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">x (cm)</text>"#,
+            ml + pw / 2.0,
+            mt + ph + 40.0
+        );
+        let _ = writeln!(
+            s,
+            r#"<text transform="translate(18 {:.1}) rotate(-90)" text-anchor="middle">y (cm)</text>"#,
+            mt + ph / 2.0
+        );
+        // Obstacles.
+        let _ = writeln!(
+            s,
+            r#"<g stroke="black" stroke-width="3" stroke-linecap="round">"#
+        );
+        for o in &self.obstacles {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}"/>"#,
+                px(o.a.x),
+                py(o.a.y),
+                px(o.b.x),
+                py(o.b.y)
+            );
+        }
+        let _ = writeln!(s, "</g>");
+        // Paths, starts and final bodies.
+        for p in &self.paths {
+            let (color, dash) = if p.dashed {
+                ("#d62728", r#" stroke-dasharray="6 4""#)
+            } else {
+                ("#1f3fff", "")
+            };
+            let mut d = String::new();
+            let mut last: Option<(f64, f64)> = None;
+            for q in &p.points {
+                let (a, b) = (px(q[0]), py(q[1]));
+                // Thin the polyline: skip points closer than 0.5 px to the last kept one.
+                if let Some((la, lb)) = last {
+                    if (a - la).hypot(b - lb) < 0.5 {
+                        continue;
+                    }
+                }
+                let _ = write!(
+                    d,
+                    "{}{a:.1},{b:.1}",
+                    if last.is_none() { "M" } else { " L" }
+                );
+                last = Some((a, b));
+            }
+            if let Some(q) = p.points.last() {
+                let (a, b) = (px(q[0]), py(q[1]));
+                if last != Some((a, b)) {
+                    let _ = write!(d, " L{a:.1},{b:.1}");
+                }
+            }
+            let _ = writeln!(
+                s,
+                r#"<path d="{d}" fill="none" stroke="{color}" stroke-width="2"{dash}><title>{}</title></path>"#,
+                escape(&p.name)
+            );
+            if let Some(q) = p.points.first() {
+                let _ = writeln!(
+                    s,
+                    r#"<circle cx="{:.1}" cy="{:.1}" r="5" fill="white" stroke="{color}" stroke-width="2"><title>start {}</title></circle>"#,
+                    px(q[0]),
+                    py(q[1]),
+                    escape(&p.name)
+                );
+            }
+            if let Some(q) = p.points.last() {
+                let _ = writeln!(
+                    s,
+                    r#"<circle cx="{:.1}" cy="{:.1}" r="{:.1}" fill="{color}" fill-opacity="0.25" stroke="{color}"/>"#,
+                    px(q[0]),
+                    py(q[1]),
+                    (self.body_radius * scale).max(2.0)
+                );
+            }
+        }
+        // Targets: a cross in a circle.
+        for t in &self.targets {
+            let (a, b) = (px(t[0]), py(t[1]));
+            let _ = writeln!(
+                s,
+                r##"<g stroke="#008000" stroke-width="2" fill="none"><circle cx="{a:.1}" cy="{b:.1}" r="7"/><line x1="{:.1}" y1="{b:.1}" x2="{:.1}" y2="{b:.1}"/><line x1="{a:.1}" y1="{:.1}" x2="{a:.1}" y2="{:.1}"/><title>target ({}, {})</title></g>"##,
+                a - 10.0,
+                a + 10.0,
+                b - 10.0,
+                b + 10.0,
+                fmt_tick(t[0]),
+                fmt_tick(t[1])
+            );
+        }
+        // Legend.
+        let mut ly = mt + 16.0;
+        for p in &self.paths {
+            let (color, dash) = if p.dashed {
+                ("#d62728", r#" stroke-dasharray="6 4""#)
+            } else {
+                ("#1f3fff", "")
+            };
+            let _ = writeln!(
+                s,
+                r#"<line x1="{:.1}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{color}" stroke-width="2"{dash}/><text x="{:.1}" y="{:.1}">{}</text>"#,
+                ml + 10.0,
+                ml + 40.0,
+                ml + 46.0,
+                ly + 4.0,
+                escape(&p.name)
+            );
+            ly += 16.0;
+        }
+        let _ = writeln!(s, "</svg>");
+        s
+    }
+}
+
+/// The 1-2-5 step nearest above `raw`.
+fn nice_step(raw: f64) -> f64 {
+    let p = 10f64.powf(raw.log10().floor());
+    for m in [1.0, 2.0, 5.0, 10.0] {
+        if m * p >= raw {
+            return m * p;
+        }
+    }
+    10.0 * p
+}
+
+fn fmt_tick(v: f64) -> String {
+    let r = (v * 100.0).round() / 100.0;
+    if r == r.trunc() {
+        format!("{}", r as i64)
+    } else {
+        format!("{r}")
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renders_all_parts() {
+        let f = Figure {
+            title: "fig <15>".into(),
+            obstacles: vec![Segment::new(-50.0, 100.0, -52.0, -160.0)],
+            targets: vec![[-350.0, 100.0]],
+            paths: vec![
+                PathLine {
+                    name: "leader".into(),
+                    points: vec![[0.0, 0.0], [-10.0, 50.0], [-350.0, 100.0]],
+                    dashed: false,
+                },
+                PathLine {
+                    name: "f1".into(),
+                    points: vec![[10.0, 0.0], [-340.0, 90.0]],
+                    dashed: true,
+                },
+            ],
+            body_radius: 5.0,
+        };
+        let s = f.render();
+        assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
+        assert!(s.contains("fig &lt;15&gt;"));
+        assert!(s.contains(r#"stroke="black" stroke-width="3""#));
+        assert!(s.contains("#1f3fff") && s.contains("stroke-dasharray"));
+        assert!(s.contains("target (-350, 100)"));
+        assert!(s.contains("x (cm)") && s.contains("y (cm)"));
+        assert_eq!(s.matches("<path").count(), 2);
+    }
+
+    #[test]
+    fn ticks() {
+        assert_eq!(nice_step(43.0), 50.0);
+        assert_eq!(nice_step(12.0), 20.0);
+        assert_eq!(nice_step(100.0), 100.0);
+        assert_eq!(fmt_tick(-350.0), "-350");
+        assert_eq!(fmt_tick(2.5), "2.5");
+    }
+}
