@@ -40,8 +40,8 @@ use super::number;
 use super::writer::{CommentStyle, Writer};
 use crate::diag::Diagnostic;
 use crate::model::{
-    Activation, Antecedent, BinOp, Conclusion, DefuzzMethod, FclFile, FnExpr, FunctionBlock, Membership, Rule,
-    RuleBlock, SNorm, Span, TNorm, Term, VarKind, Variable,
+    Activation, Antecedent, BinOp, Conclusion, DefuzzMethod, FclFile, FnExpr, FunctionBlock,
+    Membership, Rule, RuleBlock, SNorm, Span, TNorm, Term, VarKind, Variable,
 };
 
 /// Words fuzzylite's rule parser treats as keywords or hedges.
