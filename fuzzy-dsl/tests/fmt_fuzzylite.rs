@@ -430,6 +430,19 @@ END_FUNCTION_BLOCK
     std::fs::remove_dir_all(&dir).ok();
 }
 
+#[test]
+fn jfuzzylogic_sum_accumulation_is_fuzzylites_unbounded_sum() {
+    let src = with_rules("ACCU : SUM;", "RULE 1 : IF x IS a THEN z IS a, w IS b;");
+    let out = to_fuzzylite(&src).unwrap();
+    assert_eq!(out.matches("  ACCU : UnboundedSum;\n").count(), 2, "{out}");
+    let dir = scratch("sum");
+    let path = dir.join("sum.fcl");
+    std::fs::write(&path, &out).unwrap();
+    let fll = fuzzylite(&["-i", path.to_str().unwrap(), "-of", "fll"]);
+    assert_eq!(fll.matches("aggregation: UnboundedSum").count(), 2, "{fll}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 /// A small seeded generator for input rows (SplitMix64).
 struct Rng(u64);
 

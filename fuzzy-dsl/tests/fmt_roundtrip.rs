@@ -65,3 +65,12 @@ fn jfuzzylogic_corpus_round_trips() {
         files.len()
     );
 }
+
+#[test]
+fn project_rule_files_round_trip() {
+    let files = fmt_common::fcl_files(&fmt_common::workspace().join("rules"));
+    assert!(!files.is_empty(), "no rule files in rules/");
+    for path in &files {
+        assert!(round_trip(path), "{}: does not parse", path.display());
+    }
+}
