@@ -58,6 +58,10 @@ fn fuzzylite_examples_round_trip() {
 fn jfuzzylogic_corpus_round_trips() {
     let files = jfuzzylogic_corpus();
     let parsed = files.iter().filter(|p| round_trip(p)).count();
+    eprintln!(
+        "{parsed} of {} corpus files parse and round-trip",
+        files.len()
+    );
     // Most of the corpus parses; the rest is rejected with a diagnostic (see `fcl check`).
     assert!(
         parsed * 10 >= files.len() * 8,

@@ -462,6 +462,25 @@ fn lower_antecedent(
                 VarRef::In(i) => inputs_m[i],
                 VarRef::Out(k) => outs_m[k],
             };
+            let enabled = match var {
+                VarRef::In(i) => inputs[i].enabled,
+                VarRef::Out(k) => outs[k].enabled,
+            };
+            // fuzzylite: `x is [hedges] any` names no term; its degree is 1 with
+            // the other hedges (and `IS NOT`) applied right to left, and 0 on a
+            // disabled variable.
+            if p.hedges.last() == Some(&Hedge::Any) {
+                let rest = &p.hedges[..p.hedges.len() - 1];
+                let mut degree = rest
+                    .iter()
+                    .rev()
+                    .fold(1.0, |d, &h| super::norms::hedge(h, d));
+                if p.negated {
+                    degree = 1.0 - degree;
+                }
+                b.ops.push(AOp::Const(if enabled { degree } else { 0.0 }));
+                return Ok(());
+            }
             let term = model_var
                 .terms
                 .iter()

@@ -1,6 +1,6 @@
 //! The canonical FCL formatter (IEC style) and the fuzzylite-dialect writer.
 //!
-//! Two writers share one comment-placement engine ([`comments`]):
+//! Two writers share one comment-placement engine (module `comments`):
 //!
 //! * [`format_iec`] prints canonical FCL: upper-case keywords, one item per line,
 //!   four-space indentation and a fixed order of sections. It is a pure function of
@@ -49,7 +49,7 @@
 //! assert_eq!(text, "FUNCTION_BLOCK empty\n\nEND_FUNCTION_BLOCK\n");
 //! ```
 
-pub mod comments;
+mod comments;
 mod fuzzylite;
 mod iec;
 mod writer;

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Times fuzzylite 6 (`fuzzylite benchmark`) and `fcl bench` on the same FCL files
+# and the same input rows, in one run, and prints the ratio of evaluations per
+# second (fcl / fuzzylite).
+#
+#   bench/vs_fuzzylite.sh [FILE.fcl ...]
+#
+# Without arguments: bench/robot5.fcl (5 inputs, 2 outputs, 14 rules) and the
+# Mamdani examples of the Debian package (/usr/share/doc/fuzzylite/examples/mamdani).
+# fuzzylite runs at its default resolution 100 (FCL cannot set another one);
+# fcl runs exactly and at --resolution 100.
+# Environment: ROWS (random rows per file, default 1000), RUNS (fuzzylite passes
+# over the rows, default 20), FCL_SECONDS (seconds per fcl measurement, default 1),
+# SEED (default 42).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+ROWS=${ROWS:-1000}
+RUNS=${RUNS:-20}
+FCL_SECONDS=${FCL_SECONDS:-1}
+SEED=${SEED:-42}
+EXAMPLES=/usr/share/doc/fuzzylite/examples
+
+if ! command -v fuzzylite >/dev/null 2>&1; then
+  echo "vs_fuzzylite.sh: fuzzylite is not installed; run \`bash scripts/setup.sh\`" >&2
+  exit 1
+fi
+
+if [ $# -gt 0 ]; then
+  files=("$@")
+else
+  files=(bench/robot5.fcl)
+  while IFS= read -r f; do files+=("$f"); done < <(find "$EXAMPLES/mamdani" -name '*.fcl' | sort)
+fi
+
+cargo build --quiet --release -p fuzzy-dsl --bin fcl
+target_dir=$(cargo metadata --format-version 1 --no-deps |
+  sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')
+FCL="$target_dir/release/fcl"
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Prints ns per evaluation from `fuzzylite benchmark ENGINE.fll INPUTS.fld RUNS`:
+# its row holds `evaluations` in field 8 and, after the `nanoseconds` field,
+# sum(t) and mean(t), the mean time of one pass over the rows.
+fuzzylite_ns() {
+  fuzzylite benchmark "$1" "$2" "$RUNS" | awk -F'\t' 'NR == 2 {
+      for (i = 1; i <= NF; i++) if ($i == "nanoseconds") { printf "%.1f\n", $(i + 2) / $8; exit }
+    }'
+}
+
+fcl_ns() {
+  "$FCL" bench "$@" --seconds "$FCL_SECONDS" | sed -n 's/^ns per evaluation: //p'
+}
+
+printf '%-28s %6s %6s %12s %12s %12s %10s %10s\n' file inputs rules \
+  'fuzzylite ns' 'fcl@100 ns' 'fcl exact ns' 'x (@100)' 'x (exact)'
+for f in "${files[@]}"; do
+  name=$(basename "$f" .fcl)
+  fll="$work/$name.fll"
+  fuzzylite -i "$f" -if fcl -o "$fll" -of fll -decimals 12 >/dev/null
+  if [ ! -s "$fll" ]; then
+    echo "vs_fuzzylite.sh: fuzzylite could not import $f" >&2
+    exit 1
+  fi
+  # The same random rows for both engines, uniform within each input's RANGE.
+  inputs="$work/$name.fld"
+  awk -v rows="$ROWS" -v seed="$SEED" '
+    /^InputVariable:/ { n++; name[n] = $2; in_input = 1; next }
+    /^[A-Za-z]/ { in_input = 0 }
+    in_input && $1 == "range:" { lo[n] = $2; hi[n] = $3 }
+    END {
+      srand(seed)
+      for (i = 1; i <= n; i++) printf "%s%s", name[i], (i < n ? " " : "\n")
+      for (r = 0; r < rows; r++)
+        for (i = 1; i <= n; i++)
+          printf "%.17g%s", lo[i] + (hi[i] - lo[i]) * rand(), (i < n ? " " : "\n")
+    }' "$fll" > "$inputs"
+  n_inputs=$(grep -c '^InputVariable:' "$fll")
+  n_rules=$(grep -c '^  rule:' "$fll")
+  fl=$(fuzzylite_ns "$fll" "$inputs")
+  r100=$(fcl_ns "$f" --input "$inputs" --resolution 100)
+  exact=$(fcl_ns "$f" --input "$inputs")
+  awk -v n="$name" -v ni="$n_inputs" -v nr="$n_rules" -v fl="$fl" -v a="$r100" -v b="$exact" \
+    'BEGIN { printf "%-28s %6d %6d %12.1f %12.1f %12.1f %10.1f %10.1f\n", n, ni, nr, fl, a, b, fl / a, fl / b }'
+done
+echo "x = fuzzylite ns per evaluation / fcl ns per evaluation (higher is faster);"
+echo "$ROWS random rows per file, fuzzylite: $RUNS passes, fcl: ${FCL_SECONDS}s per measurement."
