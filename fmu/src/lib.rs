@@ -19,5 +19,6 @@ pub mod model;
 pub mod models;
 pub mod package;
 pub mod registry;
+pub mod ssp;
 pub mod values;
 pub mod xml;

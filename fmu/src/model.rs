@@ -81,6 +81,8 @@ pub trait Model: Send {
     /// The internal state (everything not in [`Values`]) as JSON.
     fn save_state(&self) -> Result<serde_json::Value, String>;
 
-    /// Restores a state produced by [`Model::save_state`] of the same model.
-    fn load_state(&mut self, state: serde_json::Value) -> Result<(), String>;
+    /// Restores a state produced by [`Model::save_state`] of the same model;
+    /// `values` are the restored values (parameters included), so a model that
+    /// was not initialized yet can rebuild itself first.
+    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), String>;
 }

@@ -159,11 +159,23 @@ pub fn write_fmu(
     Ok(())
 }
 
-/// Writes every built-in model as `<out>/<Model>.fmu`; returns the paths.
-pub fn write_builtin_fmus(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
+/// The models `wmr pack` writes, in order: the built-in ones, then the
+/// FuzzyController made from the bundled navigation rules.
+pub fn packed_models() -> Result<Vec<ModelInfo>, String> {
+    let mut models = crate::registry::builtin_models();
+    models.push(crate::models::fuzzy_controller::info(
+        crate::models::fuzzy_controller::DEFAULT_NAME,
+        crate::models::robot_fmu::RULES_FILE,
+        robot::controller::NAVIGATION_FCL,
+    )?);
+    Ok(models)
+}
+
+/// Writes every packed model as `<out>/<Model>.fmu`; returns the paths.
+pub fn write_packed_fmus(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut written = Vec::new();
-    for info in crate::registry::builtin_models() {
+    for info in packed_models()? {
         let p = out.join(format!("{}.fmu", info.model_name));
         write_fmu(&p, &info, &info.model_name, library)?;
         written.push(p);
@@ -171,7 +183,44 @@ pub fn write_builtin_fmus(out: &Path, library: &Path) -> Result<Vec<PathBuf>, St
     Ok(written)
 }
 
-/// Writes the six FMUs (and, once all its parts exist, `Robot.ssp`) into `out`.
+/// Writes the six FMUs and `Robot.ssp` into `out`; returns the paths.
 pub fn pack_all(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
-    write_builtin_fmus(out, library)
+    let mut written = write_packed_fmus(out, library)?;
+    let models = packed_models()?;
+    let find = |name: &str| {
+        models
+            .iter()
+            .find(|m| m.model_name == name)
+            .ok_or_else(|| format!("no {name} model"))
+    };
+    let (kin, sen, pos, ctl) = (
+        find("Kinematics")?,
+        find("DistanceSensor")?,
+        find("PositionDirection")?,
+        find(crate::models::fuzzy_controller::DEFAULT_NAME)?,
+    );
+    use crate::ssp::{system_structure, write_ssp, Component, ROBOT_CONNECTIONS};
+    let components = [
+        Component {
+            name: "kinematics",
+            info: kin,
+        },
+        Component {
+            name: "sensor",
+            info: sen,
+        },
+        Component {
+            name: "position",
+            info: pos,
+        },
+        Component {
+            name: "controller",
+            info: ctl,
+        },
+    ];
+    let ssd = system_structure("Robot", &components, &ROBOT_CONNECTIONS, 120.0)?;
+    let ssp = out.join("Robot.ssp");
+    write_ssp(&ssp, &ssd, &components, out)?;
+    written.push(ssp);
+    Ok(written)
 }

@@ -13,12 +13,20 @@ pub enum ModelKind {
     Kinematics,
     /// The position-and-direction block.
     PositionDirection,
+    /// The distance sensors with their memory.
+    DistanceSensor,
+    /// The complete robot.
+    Robot,
+    /// A controller from any FCL file.
+    FuzzyController,
 }
 
 /// The metadata of every model with a fixed interface, in packing order.
 pub fn builtin_models() -> Vec<ModelInfo> {
     vec![
+        models::robot_fmu::info(),
         models::kinematics::info(),
+        models::distance_sensor::info(),
         models::position_direction::info(),
     ]
 }
@@ -35,18 +43,34 @@ pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<ModelInfo, Str
     if let Some(m) = builtin_models().into_iter().find(|m| m.guid() == guid) {
         return Ok(m);
     }
-    let _ = resource_dir;
-    Err(format!(
-        "GUID {guid} belongs to none of this library's models"
-    ))
+    let Some(dir) = resource_dir else {
+        return Err(format!(
+            "GUID {guid} belongs to none of this library's built-in models, and there is no resource directory to read an FCL file from"
+        ));
+    };
+    let info = models::fuzzy_controller::from_resources(dir).map_err(|e| {
+        format!("GUID {guid} is not built in, and the FuzzyController resource is unusable:\n{e}")
+    })?;
+    if info.guid() != guid {
+        return Err(format!(
+            "GUID mismatch: the FCL in {} gives {}, the master asked for {guid}",
+            dir.display(),
+            info.guid()
+        ));
+    }
+    Ok(info)
 }
 
 /// Creates the model behind `info`.
 pub fn create(info: &ModelInfo, ctx: &Context) -> Result<Box<dyn Model>, String> {
-    let _ = ctx;
     Ok(match info.kind {
         ModelKind::Kinematics => Box::new(models::kinematics::Kinematics::default()),
         ModelKind::PositionDirection => Box::new(models::position_direction::PositionDirection),
+        ModelKind::DistanceSensor => Box::new(models::distance_sensor::DistanceSensor::default()),
+        ModelKind::Robot => Box::new(models::robot_fmu::RobotModel::new(ctx)),
+        ModelKind::FuzzyController => {
+            Box::new(models::fuzzy_controller::FuzzyController::new(info)?)
+        }
     })
 }
 

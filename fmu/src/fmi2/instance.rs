@@ -494,7 +494,7 @@ impl Instance {
         self.validate(snap)?;
         let values = Values::from_snapshot(&self.info, &snap.values).map_err(Fail::error)?;
         self.model
-            .load_state(snap.model.clone())
+            .load_state(snap.model.clone(), &values)
             .map_err(|e| Fail::error(format!("cannot restore the model state: {e}")))?;
         self.values = values;
         self.state = snap.state;

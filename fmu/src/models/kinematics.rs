@@ -156,7 +156,7 @@ impl Model for Kinematics {
         serde_json::to_value(self).map_err(|e| e.to_string())
     }
 
-    fn load_state(&mut self, state: serde_json::Value) -> Result<(), String> {
+    fn load_state(&mut self, state: serde_json::Value, _values: &Values) -> Result<(), String> {
         *self = serde_json::from_value(state).map_err(|e| e.to_string())?;
         Ok(())
     }

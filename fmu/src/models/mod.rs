@@ -1,8 +1,13 @@
 //! The model adapters: each one declares its variables and maps them onto the
 //! `robot` simulation crate (or the FCL engine). No FMI plumbing lives here.
 
+pub mod defaults;
+pub mod distance_sensor;
+pub mod fuzzy_controller;
 pub mod kinematics;
+pub mod obstacles;
 pub mod position_direction;
+pub mod robot_fmu;
 
 use crate::meta::DefaultExperiment;
 

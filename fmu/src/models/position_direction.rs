@@ -104,7 +104,7 @@ impl Model for PositionDirection {
         Ok(serde_json::Value::Null)
     }
 
-    fn load_state(&mut self, _state: serde_json::Value) -> Result<(), String> {
+    fn load_state(&mut self, _state: serde_json::Value, _values: &Values) -> Result<(), String> {
         Ok(())
     }
 }

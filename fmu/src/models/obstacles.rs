@@ -1,0 +1,75 @@
+//! The `obstacles` String parameter: segments `"x1 y1 x2 y2; x1 y1 x2 y2; …"` in cm.
+
+use robot::geometry::Segment;
+
+/// Parses `"x1 y1 x2 y2; …"` (numbers separated by spaces or commas, segments
+/// by `;`; an empty string or empty segments mean none). Errors name the segment.
+pub fn parse(text: &str) -> Result<Vec<Segment>, String> {
+    let mut out = Vec::new();
+    for (i, part) in text.split(';').enumerate() {
+        let nums: Vec<&str> = part
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|s| !s.is_empty())
+            .collect();
+        if nums.is_empty() {
+            continue;
+        }
+        if nums.len() != 4 {
+            return Err(format!(
+                "obstacles: segment {} ({:?}) has {} numbers, expected 4 (x1 y1 x2 y2)",
+                i + 1,
+                part.trim(),
+                nums.len()
+            ));
+        }
+        let mut v = [0.0; 4];
+        for (slot, s) in v.iter_mut().zip(&nums) {
+            *slot = s
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    format!("obstacles: segment {}: {s:?} is not a finite number", i + 1)
+                })?;
+        }
+        out.push(Segment::new(v[0], v[1], v[2], v[3]));
+    }
+    Ok(out)
+}
+
+/// Formats segments in the form [`parse`] reads.
+pub fn format(segments: &[Segment]) -> String {
+    segments
+        .iter()
+        .map(|s| {
+            format!(
+                "{} {} {} {}",
+                crate::meta::format_real(s.a.x),
+                crate::meta::format_real(s.a.y),
+                crate::meta::format_real(s.b.x),
+                crate::meta::format_real(s.b.y)
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trips_and_reports_bad_segments() {
+        let segs = parse(" 60 10 70 150; 190,40,180,250 ;").unwrap();
+        assert_eq!(segs.len(), 2);
+        assert_eq!(segs[1].b.y, 250.0);
+        assert_eq!(parse(&format(&segs)).unwrap(), segs);
+        assert!(parse("").unwrap().is_empty());
+        let e = parse("1 2 3 4; 1 2 3").unwrap_err();
+        assert!(e.contains("segment 2") && e.contains("3 numbers"), "{e}");
+        let e = parse("1 2 x 4").unwrap_err();
+        assert!(e.contains("\"x\""), "{e}");
+        assert!(parse("1 2 3 inf").is_err());
+        assert!(parse("1 2 3 NaN").is_err());
+    }
+}

@@ -1,0 +1,155 @@
+//! `Robot.ssp`: an SSP 1.0 system that wires Kinematics, DistanceSensor,
+//! PositionDirection and FuzzyController into the full robot.
+//!
+//! fmpy 0.3.32 runs it with `fmpy.ssp.simulation.simulate_ssp` in Jacobi order
+//! at a fixed step, starts every connector at 0.0 and applies no String
+//! parameters, so the components' defaults are fig 16 (obstacles, target, start
+//! pose at the origin heading +y, whose pose is 0 anyway): the coupled system is
+//! right without any parameter set. Only connected variables are connectors, so
+//! PositionDirection's `target_x`/`target_y` keep their start values.
+
+use crate::meta::ModelInfo;
+use crate::xml::escape;
+use std::io::Write;
+use std::path::Path;
+use zip::write::SimpleFileOptions;
+
+/// A component: instance name and model.
+pub struct Component<'a> {
+    /// The element name in the system.
+    pub name: &'a str,
+    /// The model (its FMU is `resources/<modelName>.fmu`).
+    pub info: &'a ModelInfo,
+}
+
+/// `(start element, start connector, end element, end connector)`.
+pub type Connection<'a> = (&'a str, &'a str, &'a str, &'a str);
+
+/// The robot's wiring: pose to sensor and P&D, remembered readings and bearing
+/// to the controller, wheel speeds to the kinematics and the sensor memory.
+pub const ROBOT_CONNECTIONS: [Connection<'static>; 15] = [
+    ("kinematics", "x", "sensor", "x"),
+    ("kinematics", "y", "sensor", "y"),
+    ("kinematics", "theta", "sensor", "theta"),
+    ("kinematics", "x", "position", "x"),
+    ("kinematics", "y", "position", "y"),
+    ("kinematics", "theta", "position", "theta"),
+    ("sensor", "m_left", "controller", "left"),
+    ("sensor", "m_front", "controller", "front"),
+    ("sensor", "m_right", "controller", "right"),
+    ("position", "delta_d", "controller", "delta_d"),
+    ("position", "delta_theta", "controller", "delta_theta"),
+    ("controller", "v_left", "kinematics", "v_left"),
+    ("controller", "v_right", "kinematics", "v_right"),
+    ("controller", "v_left", "sensor", "v_left"),
+    ("controller", "v_right", "sensor", "v_right"),
+];
+
+/// The SystemStructure.ssd text. Each component lists exactly its connected
+/// variables as connectors; every connection must name existing variables.
+pub fn system_structure(
+    name: &str,
+    components: &[Component<'_>],
+    connections: &[Connection<'_>],
+    stop_time: f64,
+) -> Result<String, String> {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    x.push_str(&format!(
+        "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
+         xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"{}\" \
+         generationTool=\"wmr-fuzzy fmu {}\">\n",
+        escape(name),
+        env!("CARGO_PKG_VERSION")
+    ));
+    x.push_str(&format!(
+        "  <ssd:System name=\"{}\">\n    <ssd:Elements>\n",
+        escape(name)
+    ));
+    for c in components {
+        let mut used: Vec<(&str, &str)> = Vec::new();
+        for &(se, sc, ee, ec) in connections {
+            if se == c.name && !used.contains(&(sc, "output")) {
+                used.push((sc, "output"));
+            }
+            if ee == c.name && !used.contains(&(ec, "input")) {
+                used.push((ec, "input"));
+            }
+        }
+        x.push_str(&format!(
+            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n        <ssd:Connectors>\n",
+            escape(c.name),
+            escape(&c.info.model_name)
+        ));
+        for (var, kind) in used {
+            let v = c.info.by_name(var).ok_or_else(|| {
+                format!("{}: {} has no variable {var}", c.name, c.info.model_name)
+            })?;
+            if v.causality.xml_name() != kind {
+                return Err(format!("{}.{var} is not an {kind}", c.name));
+            }
+            x.push_str(&format!(
+                "          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:{}/></ssd:Connector>\n",
+                escape(var),
+                v.ty.xml_name()
+            ));
+        }
+        x.push_str("        </ssd:Connectors>\n      </ssd:Component>\n");
+    }
+    x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    for &(se, sc, ee, ec) in connections {
+        for e in [se, ee] {
+            if !components.iter().any(|c| c.name == e) {
+                return Err(format!("connection names unknown element {e}"));
+            }
+        }
+        x.push_str(&format!(
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            escape(se),
+            escape(sc),
+            escape(ee),
+            escape(ec)
+        ));
+    }
+    x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
+    x.push_str(&format!(
+        "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{}\"/>\n",
+        crate::meta::format_real(stop_time)
+    ));
+    x.push_str("</ssd:SystemStructureDescription>\n");
+    Ok(x)
+}
+
+/// Writes an `.ssp` archive: `SystemStructure.ssd` plus the component FMUs,
+/// copied from `fmu_dir/<modelName>.fmu` into `resources/`.
+pub fn write_ssp(
+    path: &Path,
+    ssd: &str,
+    components: &[Component<'_>],
+    fmu_dir: &Path,
+) -> Result<(), String> {
+    let io = |e: std::io::Error| format!("{}: {e}", path.display());
+    let zerr = |e: zip::result::ZipError| format!("{}: {e}", path.display());
+    let file = std::fs::File::create(path).map_err(io)?;
+    let mut z = zip::ZipWriter::new(file);
+    let o = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    z.start_file("SystemStructure.ssd", o).map_err(zerr)?;
+    z.write_all(ssd.as_bytes()).map_err(io)?;
+    z.add_directory("resources/", o).map_err(zerr)?;
+    let mut done: Vec<&str> = Vec::new();
+    for c in components {
+        if done.contains(&c.info.model_name.as_str()) {
+            continue;
+        }
+        done.push(&c.info.model_name);
+        let src = fmu_dir.join(format!("{}.fmu", c.info.model_name));
+        let data = std::fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
+        z.start_file(format!("resources/{}.fmu", c.info.model_name), o)
+            .map_err(zerr)?;
+        z.write_all(&data).map_err(io)?;
+    }
+    z.finish().map_err(zerr)?;
+    Ok(())
+}
