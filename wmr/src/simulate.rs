@@ -1,18 +1,84 @@
 //! `wmr simulate`: Simulate a scenario file: metrics (--json), figure (--svg), time series (--csv).
+//!
+//! Exit status: 0 when the run completed (whether or not the target was reached:
+//! the metrics say), 1 when the scenario or an output file is bad.
 
+use robot::metrics::Metrics;
+use robot::scenario::Scenario;
+use robot::sim::Simulation;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Arguments of `wmr simulate`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Arguments (not defined yet).
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    rest: Vec<String>,
+    /// The scenario file (TOML).
+    file: PathBuf,
+    /// Print the metrics as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Write the figure (obstacles, start, target, paths) as SVG.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+    /// Write the time series (t, x, y, theta, e1..e3, delta_d, delta_theta, v_l, v_r, m1..m3) as CSV.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
 }
 
 /// Runs the command.
 pub fn run(args: Args) -> ExitCode {
-    let _ = args.rest;
-    eprintln!("wmr simulate: not available yet");
-    ExitCode::from(2)
+    match simulate(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("wmr simulate: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn simulate(args: &Args) -> Result<(), String> {
+    let scenario = Scenario::load(&args.file).map_err(|e| e.to_string())?;
+    let record = args.svg.is_some() || args.csv.is_some();
+    let mut sim = Simulation::new(&scenario, record)?;
+    let metrics = sim.run();
+    if let Some(path) = &args.svg {
+        let svg = robot::svg::Figure::from_simulation(&sim).render();
+        std::fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if let Some(path) = &args.csv {
+        std::fs::write(path, robot::csv::render(&sim))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if args.json {
+        let text = serde_json::to_string_pretty(&metrics).map_err(|e| e.to_string())?;
+        println!("{text}");
+    } else {
+        print_summary(&metrics);
+    }
+    Ok(())
+}
+
+fn print_summary(m: &Metrics) {
+    println!(
+        "{}: {} at t = {:.2} s",
+        m.name,
+        if m.reached { "reached" } else { "NOT reached" },
+        m.time_s
+    );
+    for r in &m.robots {
+        let clearance = r
+            .min_clearance_cm
+            .map_or("none".to_string(), |c| format!("{c:.2} cm"));
+        println!(
+            "  {}: reached {}, {} collision(s), min clearance {}, path {:.1} cm, final ({:.1}, {:.1}, {:.1}°)",
+            r.name,
+            r.reached,
+            r.collisions,
+            clearance,
+            r.path_length_cm,
+            r.final_pose[0],
+            r.final_pose[1],
+            r.final_pose[2]
+        );
+    }
 }
