@@ -28,6 +28,7 @@
 
 pub mod controller;
 pub mod csv;
+pub mod fields;
 pub mod formation;
 pub mod geometry;
 pub mod kinematics;
