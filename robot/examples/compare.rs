@@ -8,12 +8,15 @@ use robot::memory::MemoryParams;
 use robot::scenario::Scenario;
 use robot::sim::Simulation;
 
+/// Makes the scenario TOML of one field from a seed.
+type Generator = fn(u64) -> String;
+
 fn main() {
     let n: u64 = std::env::args()
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(100);
-    let kinds: [(&str, fn(u64) -> String); 3] = [
+    let kinds: [(&str, Generator); 3] = [
         ("walls (5 walls)", |s| wall_field(s, 5)),
         ("clutter (12 segments)", |s| clutter_field(s, 12)),
         ("clutter (25 segments)", |s| clutter_field(s, 25)),

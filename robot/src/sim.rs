@@ -340,11 +340,7 @@ mod tests {
         }
         let st = &sim.robots[0].stats;
         assert_eq!(st.obstacle_collisions, 1);
-        assert!(
-            st.min_clearance <= -2.0 + 1e-9,
-            "{}",
-            st.min_clearance
-        );
+        assert!(st.min_clearance <= -2.0 + 1e-9, "{}", st.min_clearance);
         let m = sim.metrics();
         assert!(
             !m.reached && !m.robots[0].reached,
