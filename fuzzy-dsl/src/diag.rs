@@ -137,11 +137,11 @@ mod tests {
     #[test]
     fn renders_line_col_and_caret() {
         let src = "FUNCTION_BLOCK a\nVAR_INPUT\n  x REAL;\n";
-        let d = Diagnostic::error("expected `:` after the variable name", Span::new(30, 34));
+        let d = Diagnostic::error("expected `:` after the variable name", Span::new(31, 35));
         let text = d.render(src, "a.fcl");
-        assert!(text.starts_with("a.fcl:3:3: error: expected `:`"), "{text}");
+        assert!(text.starts_with("a.fcl:3:5: error: expected `:`"), "{text}");
         assert!(text.contains("3 |   x REAL;"), "{text}");
-        assert!(text.contains("  |   ^^^^"), "{text}");
+        assert!(text.contains("\n  |     ^^^^\n"), "{text}");
     }
 
     #[test]

@@ -32,6 +32,14 @@ impl Section {
         }
     }
 
+    /// `FUZZIFY block`, `RULEBLOCK`.
+    fn block(self) -> String {
+        match self {
+            Section::Rules(..) => "RULEBLOCK".to_string(),
+            s => format!("{} block", s.name()),
+        }
+    }
+
     fn closer(self) -> &'static str {
         match self {
             Section::None => "",
@@ -93,12 +101,11 @@ impl<'a> Assembler<'a> {
     /// Reports the open section as unclosed at `at` (the statement that needed it closed).
     fn close_section(&mut self, at: Span, what: &str) {
         if let Some(open) = self.section.span() {
-            let (name, closer) = (self.section.name(), self.section.closer());
+            let (name, closer) = (self.section.block(), self.section.closer());
             let line = self.line_of(open);
             self.diags.push(
-                Diagnostic::error(format!("expected {closer} before {what}"), at).with_note(
-                    format!("the {name} block opened on line {line} is not closed"),
-                ),
+                Diagnostic::error(format!("expected {closer} before {what}"), at)
+                    .with_note(format!("the {name} opened on line {line} is not closed")),
             );
             self.end_section(at);
         }
@@ -110,13 +117,13 @@ impl<'a> Assembler<'a> {
         {
             if let Some(v) = fb.variables.get_mut(i) {
                 if v.block_span.is_none_or(|b| b.start == s.start) {
-                    v.block_span = Some(Span::new(s.start, at.end));
+                    v.block_span = Some(Span::new(s.start, at.end.max(s.start)));
                 }
             }
         }
         if let (Some(fb), Section::Rules(i, s)) = (self.fb.as_mut(), self.section) {
             if let Some(rb) = fb.rule_blocks.get_mut(i) {
-                rb.span = Span::new(s.start, at.end);
+                rb.span = Span::new(s.start, at.end.max(s.start));
             }
         }
         self.section = Section::None;
@@ -266,7 +273,7 @@ impl<'a> Assembler<'a> {
 
     fn finish_fb(&mut self, end: Span) {
         if let Some(mut fb) = self.fb.take() {
-            fb.span = Span::new(fb.span.start, end.end);
+            fb.span = Span::new(fb.span.start, end.end.max(fb.span.start));
             self.file.blocks.push(fb);
         }
     }
@@ -338,7 +345,7 @@ impl<'a> Assembler<'a> {
         let misplaced = |this: &mut Self, allowed: &str| {
             let here = match section {
                 Section::None => "outside any block".to_string(),
-                s => format!("in a {} block", s.name()),
+                s => format!("in a {}", s.block()),
             };
             this.err(
                 format!("{kw} is not allowed {here}; it belongs in {allowed}"),
@@ -521,8 +528,8 @@ impl<'a> Assembler<'a> {
     /// Records `kw` as set in the current block; an error if it already was.
     fn once(&mut self, kw: &'static str, span: Span) -> bool {
         if self.seen.contains(&kw) {
-            let block = self.section.name();
-            self.err(format!("{kw} is given twice in this {block} block"), span);
+            let block = self.section.block();
+            self.err(format!("{kw} is given twice in this {block}"), span);
             false
         } else {
             self.seen.push(kw);
@@ -539,13 +546,11 @@ impl<'a> Assembler<'a> {
     pub fn finish(mut self, eof: Span, quiet: bool) -> (FclFile, Vec<Diagnostic>, Vec<Span>) {
         if let Some(open) = self.section.span() {
             if !quiet {
-                let (name, closer) = (self.section.name(), self.section.closer());
+                let (name, closer) = (self.section.block(), self.section.closer());
                 let line = self.line_of(open);
                 self.diags.push(
                     Diagnostic::error(format!("expected {closer} before the end of the file"), eof)
-                        .with_note(format!(
-                            "the {name} block opened on line {line} is not closed"
-                        )),
+                        .with_note(format!("the {name} opened on line {line} is not closed")),
                 );
             }
             self.end_section(eof);

@@ -140,9 +140,45 @@ pub(crate) struct Lower {
     pub base: usize,
     /// Problems found while lowering.
     pub diags: Vec<Diagnostic>,
+    /// Nesting of the recursive lowering calls in progress.
+    calls: usize,
 }
 
+/// The deepest expression or condition tree the model accepts: deeper trees
+/// would make every recursive consumer (validation, engine, drop) risk the stack.
+pub(crate) const MAX_DEPTH: usize = 200;
+
 impl Lower {
+    /// Lowers text that starts at byte `base` of the file.
+    pub fn new(base: usize) -> Self {
+        Lower {
+            base,
+            diags: Vec::new(),
+            calls: 0,
+        }
+    }
+
+    /// Enters one level of recursion; `false` (after one error) when too deep.
+    fn enter(&mut self, p: &P) -> bool {
+        self.calls += 1;
+        if self.calls > 8 * MAX_DEPTH {
+            self.too_deep(p);
+            return false;
+        }
+        true
+    }
+
+    fn too_deep(&mut self, p: &P) {
+        let s = self.span(p);
+        if !self
+            .diags
+            .iter()
+            .any(|d| d.message.starts_with("nested more than"))
+        {
+            self.err(format!("nested more than {MAX_DEPTH} levels deep"), s);
+        }
+    }
+
     fn span(&self, p: &P) -> Span {
         let s = p.as_span();
         Span::new(self.base + s.start(), self.base + s.end())
@@ -546,12 +582,32 @@ impl Lower {
     // ------------------------------------------------------------------ expressions
 
     fn expr(&mut self, p: P) -> Option<FnExpr> {
+        let (e, _) = self.expr_depth(p)?;
+        Some(e)
+    }
+
+    /// An expression and the depth of its tree (checked against [`MAX_DEPTH`]).
+    fn expr_depth(&mut self, p: P) -> Option<(FnExpr, usize)> {
+        let ok = self.enter(&p);
+        let at = p.clone();
+        let r = if ok { self.expr_inner(p) } else { None };
+        self.calls -= 1;
+        match r {
+            Some((_, d)) if d > MAX_DEPTH => {
+                self.too_deep(&at);
+                None
+            }
+            r => r,
+        }
+    }
+
+    fn expr_inner(&mut self, p: P) -> Option<(FnExpr, usize)> {
         match p.as_rule() {
             R::fn_expr | R::fn_product => {
                 let mut inner = p.into_inner();
-                let mut acc = self.expr(inner.next()?)?;
+                let (mut acc, mut depth) = self.expr_depth(inner.next()?)?;
                 while let Some(op) = inner.next() {
-                    let rhs = self.expr(inner.next()?)?;
+                    let (rhs, d) = self.expr_depth(inner.next()?)?;
                     let op = match op.as_str() {
                         "+" => BinOp::Add,
                         "-" => BinOp::Sub,
@@ -559,9 +615,13 @@ impl Lower {
                         "/" => BinOp::Div,
                         _ => BinOp::Rem,
                     };
+                    depth = depth.max(d) + 1;
+                    if depth > MAX_DEPTH {
+                        return Some((acc, depth));
+                    }
                     acc = FnExpr::Binary(op, Box::new(acc), Box::new(rhs));
                 }
-                Some(acc)
+                Some((acc, depth))
             }
             R::fn_unary => {
                 let mut negs = 0;
@@ -570,48 +630,56 @@ impl Lower {
                     if c.as_rule() == R::fn_neg {
                         negs += 1;
                     } else {
-                        value = self.expr(c);
+                        value = self.expr_depth(c);
                     }
                 }
-                let mut v = value?;
+                let (mut v, depth) = value?;
+                if depth + negs > MAX_DEPTH {
+                    return Some((v, depth + negs));
+                }
                 for _ in 0..negs {
                     v = FnExpr::Neg(Box::new(v));
                 }
-                Some(v)
+                Some((v, depth + negs))
             }
             R::fn_power => {
                 let mut inner = p.into_inner();
-                let base = self.expr(inner.next()?)?;
+                let (base, d1) = self.expr_depth(inner.next()?)?;
                 match (inner.next(), inner.next()) {
                     (Some(_), Some(e)) => {
-                        let exp = self.expr(e)?;
-                        Some(FnExpr::Binary(BinOp::Pow, Box::new(base), Box::new(exp)))
+                        let (exp, d2) = self.expr_depth(e)?;
+                        let e = FnExpr::Binary(BinOp::Pow, Box::new(base), Box::new(exp));
+                        Some((e, d1.max(d2) + 1))
                     }
-                    _ => Some(base),
+                    _ => Some((base, d1)),
                 }
             }
             R::fn_atom => {
                 let c = p
                     .into_inner()
                     .find(|c| !matches!(c.as_rule(), R::lparen | R::rparen))?;
-                self.expr(c)
+                self.expr_depth(c)
             }
-            R::fn_number => Some(FnExpr::Number(p.as_str().parse().unwrap_or(f64::NAN))),
-            R::fn_var => Some(FnExpr::Var(p.as_str().to_string())),
+            R::fn_number => Some((FnExpr::Number(p.as_str().parse().unwrap_or(f64::NAN)), 1)),
+            R::fn_var => Some((FnExpr::Var(p.as_str().to_string()), 1)),
             R::fn_call => {
                 let span = self.span(&p);
                 let mut inner = p.into_inner();
                 let name = inner.next()?;
                 let mut args = Vec::new();
+                let mut depth = 0;
                 let mut ok = true;
                 for a in inner.filter(|c| c.as_rule() == R::fn_expr) {
-                    match self.expr(a) {
-                        Some(e) => args.push(e),
+                    match self.expr_depth(a) {
+                        Some((e, d)) => {
+                            depth = depth.max(d);
+                            args.push(e);
+                        }
                         None => ok = false,
                     }
                 }
                 let canonical = self.function_name(&name, args.len(), span)?;
-                ok.then_some(FnExpr::Call(canonical, args))
+                ok.then_some((FnExpr::Call(canonical, args), depth + 1))
             }
             _ => None,
         }
@@ -700,52 +768,93 @@ impl Lower {
     }
 
     fn condition(&mut self, p: P) -> Option<Antecedent> {
+        let (a, _) = self.condition_depth(p)?;
+        Some(a)
+    }
+
+    /// A condition and the depth of its tree (checked against [`MAX_DEPTH`]).
+    fn condition_depth(&mut self, p: P) -> Option<(Antecedent, usize)> {
+        let ok = self.enter(&p);
+        let at = p.clone();
+        let r = if ok { self.condition_inner(p) } else { None };
+        self.calls -= 1;
+        match r {
+            Some((_, d)) if d > MAX_DEPTH => {
+                self.too_deep(&at);
+                None
+            }
+            r => r,
+        }
+    }
+
+    /// `operand (AND|OR operand)*`, each operand `NOT* (( condition ) | proposition)`:
+    /// NOT binds tightest, then AND, then OR; both operators are left-associative.
+    fn condition_inner(&mut self, p: P) -> Option<(Antecedent, usize)> {
         match p.as_rule() {
-            R::condition | R::conjunction => {
-                let or = p.as_rule() == R::condition;
-                let mut acc: Option<Antecedent> = None;
+            R::condition => {
+                let mut ors: Vec<(Antecedent, usize)> = Vec::new();
+                let mut and: Option<(Antecedent, usize)> = None;
+                let mut nots = 0usize;
+                let mut op_is_and = false;
                 for c in p.into_inner() {
-                    if matches!(c.as_rule(), R::k_or | R::k_and) {
-                        continue;
+                    match c.as_rule() {
+                        R::k_not => nots += 1,
+                        R::k_and => op_is_and = true,
+                        R::k_or => op_is_and = false,
+                        R::lparen | R::rparen => {}
+                        _ => {
+                            let (mut e, mut d) = self.condition_depth(c)?;
+                            if d + nots > MAX_DEPTH {
+                                return Some((e, d + nots));
+                            }
+                            for _ in 0..nots {
+                                e = Antecedent::Not(Box::new(e));
+                            }
+                            d += nots;
+                            nots = 0;
+                            and = Some(match and.take() {
+                                Some((lhs, ld)) if op_is_and => {
+                                    let depth = ld.max(d) + 1;
+                                    if depth > MAX_DEPTH {
+                                        return Some((lhs, depth));
+                                    }
+                                    (Antecedent::And(Box::new(lhs), Box::new(e)), depth)
+                                }
+                                Some(prev) => {
+                                    ors.push(prev);
+                                    (e, d)
+                                }
+                                None => (e, d),
+                            });
+                        }
                     }
-                    let rhs = self.condition(c)?;
-                    acc = Some(match acc {
-                        None => rhs,
-                        Some(lhs) if or => Antecedent::Or(Box::new(lhs), Box::new(rhs)),
-                        Some(lhs) => Antecedent::And(Box::new(lhs), Box::new(rhs)),
-                    });
                 }
-                acc
-            }
-            R::negation => {
-                let mut inner = p.into_inner();
-                let first = inner.next()?;
-                if first.as_rule() == R::k_not {
-                    let e = self.condition(inner.next()?)?;
-                    Some(Antecedent::Not(Box::new(e)))
-                } else {
-                    self.condition(first)
+                ors.extend(and);
+                let mut it = ors.into_iter();
+                let (mut acc, mut depth) = it.next()?;
+                for (e, d) in it {
+                    depth = depth.max(d) + 1;
+                    if depth > MAX_DEPTH {
+                        return Some((acc, depth));
+                    }
+                    acc = Antecedent::Or(Box::new(acc), Box::new(e));
                 }
-            }
-            R::primary => {
-                let c = p
-                    .into_inner()
-                    .find(|c| !matches!(c.as_rule(), R::lparen | R::rparen))?;
-                self.condition(c)
+                Some((acc, depth))
             }
             R::proposition => {
                 let mut inner = p.into_inner();
                 let var = inner.next()?;
                 let words = inner.find(|c| c.as_rule() == R::words)?;
                 let (negated, hedges, term, term_span) = self.words(words, true)?;
-                Some(Antecedent::Is(Proposition {
+                let prop = Proposition {
                     var: var.as_str().to_string(),
                     var_span: self.span(&var),
                     negated,
                     hedges,
                     term,
                     term_span,
-                }))
+                };
+                Some((Antecedent::Is(prop), 1))
             }
             _ => None,
         }
@@ -837,7 +946,7 @@ impl Lower {
             let hint = did_you_mean(w.as_str(), &all);
             let msg = if hint.is_empty() {
                 format!(
-                    "`{}` is not a hedge; after IS comes [NOT] [hedges] and one term name (hedges: {})",
+                    "`{}` is not a hedge: only {} may stand between IS and the term",
                     w.as_str(),
                     all.join(", ")
                 )

@@ -27,13 +27,19 @@ pub(crate) use names::did_you_mean;
 /// Parses FCL source into the typed model. Syntax errors come back as diagnostics.
 ///
 /// When the file has errors, the (partial) model is validated as well and the
-/// result holds every error and warning found, in source order.
+/// result holds every error found (syntax and semantic), in source order.
 pub fn parse(src: &str) -> Result<FclFile, Vec<Diagnostic>> {
+    parse_with(src, false)
+}
+
+/// `parse`, optionally going statement by statement from the start (tests use
+/// this to check that both passes build the same model).
+fn parse_with(src: &str, statementwise: bool) -> Result<FclFile, Vec<Diagnostic>> {
     let trivia = trivia::scan(src);
     let mut diags: Vec<Diagnostic> = trivia.unclosed.iter().cloned().collect();
     let mut asm = Assembler::new(src);
 
-    let whole = if trivia.unclosed.is_none() {
+    let whole = if trivia.unclosed.is_none() && !statementwise {
         Some(FclParser::parse(Rule::file, src))
     } else {
         None
@@ -41,10 +47,7 @@ pub fn parse(src: &str) -> Result<FclFile, Vec<Diagnostic>> {
     let mut fast_error = None;
     match whole {
         Some(Ok(mut pairs)) => {
-            let mut lower = Lower {
-                base: 0,
-                diags: Vec::new(),
-            };
+            let mut lower = Lower::new(0);
             let mut stmts = Vec::new();
             if let Some(p) = pairs.next() {
                 lower.walk(p, &mut stmts);
@@ -92,12 +95,17 @@ pub fn parse(src: &str) -> Result<FclFile, Vec<Diagnostic>> {
     if diags.is_empty() {
         return Ok(file);
     }
-    let semantic = crate::validate::validate(&file);
-    diags.extend(
-        semantic
-            .into_iter()
-            .filter(|d| !poisoned.iter().any(|p| within(d.span, *p))),
-    );
+    // The partial model of a broken file still shows its semantic errors, but
+    // not warnings (a term looks unused when the rule using it did not parse).
+    // After an unclosed comment the model is cut short: nothing more to say.
+    if trivia.unclosed.is_none() {
+        let semantic = crate::validate::validate(&file);
+        diags.extend(
+            semantic
+                .into_iter()
+                .filter(|d| d.is_error() && !poisoned.iter().any(|p| within(d.span, *p))),
+        );
+    }
     diags.sort_by_key(|d| d.span.start);
     Err(diags)
 }
@@ -110,21 +118,30 @@ fn within(inner: Span, outer: Span) -> bool {
 fn recover(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diagnostic>) {
     let mut pos = trivia.skip(src, 0);
     while pos < src.len() {
+        // A word that is no keyword where only keywords may stand: a misspelling.
+        if !asm.in_var_section() {
+            if let Some(tok) = unknown_word(src, pos) {
+                pos = misspelt(src, trivia, asm, diags, pos, tok);
+                pos = trivia.skip(src, pos);
+                continue;
+            }
+        }
         match FclParser::parse(Rule::statement, &src[pos..]) {
             Ok(mut pairs) => {
                 let Some(p) = pairs.next() else { break };
                 let end = pos + p.as_span().end();
-                let mut lower = Lower {
-                    base: pos,
-                    diags: Vec::new(),
-                };
+                let mut lower = Lower::new(pos);
                 let mut stmts = Vec::new();
                 lower.walk(p, &mut stmts);
                 diags.append(&mut lower.diags);
                 for s in stmts {
                     asm.push(s);
                 }
-                pos = end.max(pos + 1);
+                pos = end.max(next_char(src, pos));
+            }
+            Err(_) if asm.in_var_section() && keyword_like(src, pos, asm).is_some() => {
+                let tok = unknown_word(src, pos).unwrap_or("");
+                pos = misspelt(src, trivia, asm, diags, pos, tok);
             }
             Err(e) => {
                 let cx = syntax::Context {
@@ -136,7 +153,8 @@ fn recover(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diag
                 let d = syntax::diagnose(&e, &cx);
                 let err_pos = d.span.start.max(pos);
                 diags.push(d);
-                let next = resync(src, trivia, err_pos, asm.in_var_section()).max(pos + 1);
+                let next =
+                    resync(src, trivia, err_pos, asm.in_var_section()).max(next_char(src, pos));
                 placeholder(src, pos, next, asm);
                 pos = next;
             }
@@ -145,11 +163,92 @@ fn recover(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diag
     }
 }
 
+/// The position just after the character at `pos`.
+fn next_char(src: &str, pos: usize) -> usize {
+    pos + src[pos..].chars().next().map_or(1, char::len_utf8)
+}
+
+/// The word at `pos` if it is an identifier but no keyword.
+fn unknown_word(src: &str, pos: usize) -> Option<&str> {
+    let tok = syntax::token_at(src, pos)?;
+    let word = tok.starts_with(|c: char| c.is_alphabetic() || c == '_');
+    let keyword = STARTERS
+        .iter()
+        .chain(["AND", "OR"].iter())
+        .any(|k| k.eq_ignore_ascii_case(tok));
+    (word && !keyword).then_some(tok)
+}
+
+/// The statement keyword the word at `pos` most likely misspells.
+fn keyword_like(src: &str, pos: usize, asm: &Assembler) -> Option<&'static str> {
+    let tok = unknown_word(src, pos)?;
+    let mut candidates: Vec<&'static str> = asm
+        .expected_here()
+        .iter()
+        .copied()
+        .filter(|k| !k.contains(' '))
+        .collect();
+    candidates.extend(STARTERS.iter().copied().filter(|k| *k != "OPTIONS"));
+    names::best(tok, &candidates)
+}
+
+/// Reports a misspelt keyword, then parses the statement as if it were spelt
+/// right (so that what it defines still exists); returns where to go on.
+fn misspelt(
+    src: &str,
+    trivia: &Trivia,
+    asm: &mut Assembler,
+    diags: &mut Vec<Diagnostic>,
+    pos: usize,
+    tok: &str,
+) -> usize {
+    let span = Span::new(pos, pos + tok.len());
+    let Some(kw) = keyword_like(src, pos, asm) else {
+        let expected = asm.expected_here();
+        let list = match expected {
+            [one] => one.to_string(),
+            [rest @ .., last] => format!("{} or {last}", rest.join(", ")),
+            [] => "a statement".to_string(),
+        };
+        diags.push(Diagnostic::error(
+            format!("expected {list}, found `{tok}`"),
+            span,
+        ));
+        return resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos));
+    };
+    diags.push(Diagnostic::error(
+        format!("unknown keyword `{tok}`; did you mean {kw}?"),
+        span,
+    ));
+    let width = kw.len().max(tok.len());
+    let Some(base) = (pos + tok.len()).checked_sub(width) else {
+        return resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos));
+    };
+    let fixed = format!("{kw:<width$}{}", &src[pos + tok.len()..]);
+    match FclParser::parse(Rule::statement, &fixed) {
+        Ok(mut pairs) => {
+            let Some(p) = pairs.next() else {
+                return src.len();
+            };
+            let end = base + p.as_span().end();
+            let mut lower = Lower::new(base);
+            let mut stmts = Vec::new();
+            lower.walk(p, &mut stmts);
+            diags.append(&mut lower.diags);
+            for s in stmts {
+                asm.push(s);
+            }
+            end.max(pos + tok.len())
+        }
+        Err(_) => resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos)),
+    }
+}
+
 /// Keeps the name a failed statement would have defined, so that its uses do not
 /// raise "undefined" errors as well.
 fn placeholder(src: &str, start: usize, end: usize, asm: &mut Assembler) {
     let text = &src[start..end.min(src.len())];
-    let mut words = text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'));
+    let mut words = text.split(|c: char| !(c.is_alphanumeric() || c == '_'));
     let Some(first) = words.next() else { return };
     let span = Span::new(start, start + text.trim_end().len());
     if first.eq_ignore_ascii_case("TERM") {
@@ -167,9 +266,7 @@ fn placeholder(src: &str, start: usize, end: usize, asm: &mut Assembler) {
                 poisoned: true,
             });
         }
-    } else if asm.in_var_section()
-        && first.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
-    {
+    } else if asm.in_var_section() && first.starts_with(|c: char| c.is_alphabetic() || c == '_') {
         asm.poisoned.push(span);
         asm.push(Stmt::VarDecl {
             names: vec![(first.to_string(), Span::new(start, start + first.len()))],
@@ -252,6 +349,81 @@ fn starts_statement(src: &str, p: usize, in_var: bool) -> bool {
         return rest.starts_with(':');
     }
     in_var
-        && tok.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+        && tok.starts_with(|c: char| c.is_alphabetic() || c == '_')
         && (rest.starts_with(':') || rest.starts_with(','))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sources() -> Vec<(String, String)> {
+        let mut out = Vec::new();
+        let mut dirs = vec![
+            std::path::PathBuf::from("/usr/share/doc/fuzzylite/examples"),
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("../../shared/fcl-corpus/jfuzzylogic"),
+        ];
+        while let Some(d) = dirs.pop() {
+            let Ok(rd) = std::fs::read_dir(&d) else {
+                continue;
+            };
+            for e in rd.flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    dirs.push(p);
+                } else if p.extension().is_some_and(|x| x == "fcl") {
+                    let text = std::fs::read_to_string(&p).expect("readable");
+                    out.push((p.display().to_string(), text));
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn both_passes_build_the_same_model() {
+        let files = sources();
+        assert!(files.len() >= 18, "no example files found");
+        for (name, src) in files {
+            let whole = parse_with(&src, false);
+            let stepwise = parse_with(&src, true);
+            match (&whole, &stepwise) {
+                (Ok(a), Ok(b)) => {
+                    assert_eq!(a, b, "{name}");
+                    // Spans compare equal by design; check them for real.
+                    let sa = serde_json::to_string(a).expect("json");
+                    let sb = serde_json::to_string(b).expect("json");
+                    assert_eq!(sa, sb, "{name}");
+                }
+                (Err(a), Err(b)) => {
+                    let ma: Vec<&str> = a.iter().map(|d| d.message.as_str()).collect();
+                    let mb: Vec<&str> = b.iter().map(|d| d.message.as_str()).collect();
+                    assert_eq!(ma, mb, "{name}");
+                }
+                _ => panic!("{name}: {whole:?} vs {stepwise:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn numbers_keywords_and_comments() {
+        let src = "function_block t (* a *) var_input x : real; END_VAR
+            # fuzzylite comment
+            fuzzify x term lo := (0, 1) (.5, 0.5) (1e1, -0); term s := -inf; END_FUZZIFY
+            END_FUNCTION_BLOCK";
+        let f = parse(src).expect("parses");
+        let v = &f.blocks[0].variables[0];
+        assert_eq!(v.ty, "REAL");
+        assert_eq!(
+            v.terms[0].mf,
+            crate::model::Membership::Points(vec![(0.0, 1.0), (0.5, 0.5), (10.0, 0.0)])
+        );
+        assert_eq!(
+            v.terms[1].mf,
+            crate::model::Membership::Singleton(f64::NEG_INFINITY)
+        );
+        let texts: Vec<&str> = f.comments.iter().map(|c| c.text.as_str()).collect();
+        assert_eq!(texts, ["(* a *)", "# fuzzylite comment"]);
+    }
 }

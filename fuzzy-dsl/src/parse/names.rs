@@ -308,13 +308,14 @@ pub(crate) const VARIADIC_SHAPES: &[&str] = &["Discrete", "Linear"];
 
 /// Looks a shape name up: jFuzzyLogic names case-insensitively, fuzzylite names exactly.
 pub(crate) fn shape(name: &str) -> Option<&'static Shape> {
-    SHAPES.iter().find(|s| {
-        if s.fuzzylite {
-            s.name == name
-        } else {
-            s.name.eq_ignore_ascii_case(name)
-        }
-    })
+    SHAPES
+        .iter()
+        .find(|s| s.fuzzylite && s.name == name)
+        .or_else(|| {
+            SHAPES
+                .iter()
+                .find(|s| !s.fuzzylite && s.name.eq_ignore_ascii_case(name))
+        })
 }
 
 /// Every shape name, for suggestions (`SINGLETONS` and `FUNCTION`/`Function` included).
@@ -459,6 +460,17 @@ pub(crate) fn suggest<'a>(word: &str, candidates: &[&'a str]) -> Vec<&'a str> {
     scored.truncate(2);
     scored.sort_by_key(|&(_, i, _)| i);
     scored.into_iter().map(|(_, _, c)| c).collect()
+}
+
+/// The closest candidate to `word` (case-insensitive Jaro-Winkler ≥ 0.8).
+pub(crate) fn best<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    let w = word.to_ascii_lowercase();
+    candidates
+        .iter()
+        .map(|c| (strsim::jaro_winkler(&w, &c.to_ascii_lowercase()), *c))
+        .filter(|(s, _)| *s >= 0.8)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, c)| c)
 }
 
 /// `; did you mean `A` or `B`?` (empty when there is nothing close).

@@ -29,7 +29,11 @@ pub(crate) fn diagnose(err: &Error<R>, cx: &Context) -> Diagnostic {
     let positives: Vec<R> = match &err.variant {
         ErrorVariant::ParsingError { positives, .. } => positives.clone(),
         ErrorVariant::CustomError { message } => {
-            return Diagnostic::error(message.clone(), Span::new(pos, pos));
+            // pest's own limits ("stack limit reached", "call limit reached").
+            return Diagnostic::error(
+                format!("the text nests too deeply to parse ({message})"),
+                Span::new(pos, pos),
+            );
         }
     };
     let src = cx.src;
@@ -61,6 +65,81 @@ pub(crate) fn diagnose(err: &Error<R>, cx: &Context) -> Diagnostic {
         if wants_number && numeric_start && tok.parse::<f64>().is_err() {
             return Diagnostic::error(format!("bad number `{tok}`"), found_span);
         }
+        if tok == "," && wants_number && prev.is_some_and(|p| p.parse::<f64>().is_ok()) {
+            let after = token_at(src, pos + 1).unwrap_or("");
+            if after.starts_with(|c: char| c.is_ascii_digit()) {
+                let start = prev_end - prev.map_or(0, str::len);
+                let text = &src[start..pos + 1 + after.len()];
+                return Diagnostic::error(
+                    format!("bad number `{text}`: the decimal separator is `.`"),
+                    Span::new(start, pos + 1 + after.len()),
+                );
+            }
+        }
+        // `… IS a b IS c`: the second word starts a new proposition, so a separator is missing.
+        if tok.eq_ignore_ascii_case("IS") && prev.is_some_and(is_word) {
+            let sep = if positives.contains(&R::k_then) {
+                Some("AND, OR or THEN")
+            } else if positives.contains(&R::conclusion_sep) {
+                Some("`,` or AND")
+            } else if positives.contains(&R::k_or) {
+                Some("AND or OR")
+            } else {
+                None
+            };
+            if let Some(sep) = sep {
+                let start = prev_end - prev.map_or(0, str::len);
+                return Diagnostic::error(
+                    format!("expected {sep} before `{}`", prev.unwrap_or("")),
+                    Span::new(start, prev_end),
+                );
+            }
+        }
+        let prev_start = prev_end - prev.map_or(0, str::len);
+        let before_prev = token_before(src, cx.trivia.token_end_before(src, prev_start));
+        let after_is = before_prev.is_some_and(|b| {
+            b.eq_ignore_ascii_case("IS") || b.eq_ignore_ascii_case("NOT") || is_hedge(b)
+        });
+        // `x IS OR …`: a keyword where the term should be (it was taken as the term).
+        if let Some(p) =
+            prev.filter(|p| after_is && RULE_WORDS.iter().any(|k| k.eq_ignore_ascii_case(p)))
+        {
+            return Diagnostic::error(
+                format!(
+                    "expected a term name after {}, found `{p}`",
+                    show(before_prev)
+                ),
+                Span::new(prev_start, prev_end),
+            );
+        }
+        let after_term = positives.contains(&R::k_then) || positives.contains(&R::conclusion_sep);
+        if after_term
+            && is_word(tok)
+            && !is_keyword(tok)
+            && prev.is_some_and(|p| is_word(p) && !is_keyword(p))
+        {
+            let next_pos = cx.trivia.skip(src, pos + tok.len());
+            if token_at(src, next_pos).is_some_and(|n| n.eq_ignore_ascii_case("IS")) {
+                // `… IS a  b IS c`: `b` starts the next proposition; a separator is missing.
+                let sep = if positives.contains(&R::k_then) {
+                    "AND, OR or THEN"
+                } else {
+                    "`,` or AND"
+                };
+                return Diagnostic::error(format!("expected {sep} before `{tok}`"), found_span);
+            }
+            if after_is {
+                // `x IS quite tasty`: a word between IS and the term that is no hedge.
+                return Diagnostic::error(
+                    format!(
+                        "`{}` is not a hedge: only not, very, somewhat, extremely, seldom or any \
+                         may stand between IS and the term",
+                        prev.unwrap_or("")
+                    ),
+                    Span::new(prev_start, prev_end),
+                );
+            }
+        }
         if tok == "=" && positives.contains(&R::assign) {
             return Diagnostic::error(
                 format!("expected `:=` after {}, found `=`", show(prev)),
@@ -71,7 +150,18 @@ pub(crate) fn diagnose(err: &Error<R>, cx: &Context) -> Diagnostic {
 
     let mut keywords: Vec<&'static str> = Vec::new();
     let mut phrases: Vec<String> = Vec::new();
+    // After a complete `x IS t`, pest also offers more words (hedges before a
+    // term); they are never what the user missed.
+    let continues = prev.is_some_and(|p| is_word(p) && !KEYWORDS.contains(&prev_kw));
     for r in &positives {
+        if continues
+            && matches!(
+                r,
+                R::term_ident | R::hedge | R::word_not | R::words | R::k_not
+            )
+        {
+            continue;
+        }
         match describe(*r, prev_kw) {
             Phrase::Keyword(k) => keywords.push(k),
             Phrase::Keywords(ks) => keywords.extend_from_slice(ks),
@@ -178,7 +268,7 @@ fn describe(r: R, prev: &str) -> Phrase {
         R::k_singletons => Keyword("SINGLETONS"),
         R::k_function => Keyword("FUNCTION"),
         R::statement => Statement,
-        R::var_decl | R::var_names => w("a variable declaration (`name : REAL;`)"),
+        R::var_decl | R::var_names | R::var_name => w("a variable declaration (`name : REAL;`)"),
         R::type_name => w("a type such as REAL"),
         R::number | R::param | R::fn_number | R::singleton => w("a number"),
         R::default_value => w("a number or NC"),
@@ -189,15 +279,12 @@ fn describe(r: R, prev: &str) -> Phrase {
         R::param_var => w("a number"),
         R::block_name => Skip,
         R::rule_label => w("a rule number"),
-        R::condition | R::conjunction | R::negation | R::primary | R::proposition => {
-            w("a condition (`variable IS term`)")
-        }
+        R::condition | R::proposition => w("a condition (`variable IS term`)"),
         R::conclusions | R::conclusion => w("a conclusion (`variable IS term`)"),
+        R::conclusion_sep => w("`,` or AND"),
         R::words => w("a term name"),
-        R::rule_ident => match prev {
-            "IS" | "NOT" => w("a term name"),
-            _ => w("a variable name"),
-        },
+        R::rule_ident => w("a variable name"),
+        R::term_ident | R::hedge => w("a term name"),
         R::ident => match prev {
             "TERM" => w("a term name"),
             "FUZZIFY" => w("the name of an input variable"),
@@ -237,8 +324,31 @@ fn join_or(items: &[String]) -> String {
     }
 }
 
+/// Words that end a term inside a rule.
+const RULE_WORDS: &[&str] = &[
+    "IF",
+    "IS",
+    "THEN",
+    "AND",
+    "OR",
+    "NOT",
+    "WITH",
+    "RULE",
+    "END_RULEBLOCK",
+];
+
+fn is_hedge(t: &str) -> bool {
+    ["very", "somewhat", "extremely", "seldom"]
+        .iter()
+        .any(|h| h.eq_ignore_ascii_case(t))
+}
+
+fn is_keyword(t: &str) -> bool {
+    KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(t))
+}
+
 fn is_word(t: &str) -> bool {
-    t.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+    t.starts_with(|c: char| c.is_alphabetic() || c == '_')
 }
 
 const KEYWORDS: &[&str] = &[
@@ -287,24 +397,25 @@ fn show(prev: Option<&str>) -> String {
 pub(crate) fn token_at(src: &str, pos: usize) -> Option<&str> {
     let rest = src.get(pos..)?;
     let first = rest.chars().next()?;
-    let numberish = |c: char| c.is_ascii_alphanumeric() || matches!(c, '_' | '.' | '+' | '-');
-    let len = if first.is_ascii_alphabetic() || first == '_' {
-        rest.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+    let numberish = |c: char| c.is_alphanumeric() || matches!(c, '_' | '.' | '+' | '-');
+    let len = if first.is_alphabetic() || first == '_' {
+        rest.find(|c: char| !(c.is_alphanumeric() || c == '_'))
             .unwrap_or(rest.len())
     } else if first.is_ascii_digit()
         || (matches!(first, '.' | '+' | '-') && rest[1..].starts_with(|c: char| c.is_ascii_digit()))
     {
         // A number-like run (so that `1.2.3` or `5x` shows whole), but `0..10` stops at `..`.
-        let mut end = 1;
-        let b = rest.as_bytes();
-        while end < b.len() && numberish(b[end] as char) {
-            if b[end] == b'.' && b.get(end + 1) == Some(&b'.') {
+        let mut end = first.len_utf8();
+        let mut last = first;
+        for c in rest[end..].chars() {
+            if !numberish(c)
+                || (c == '.' && rest[end + 1..].starts_with('.'))
+                || (matches!(c, '+' | '-') && !matches!(last, 'e' | 'E'))
+            {
                 break;
             }
-            if matches!(b[end], b'+' | b'-') && !matches!(b[end - 1], b'e' | b'E') {
-                break;
-            }
-            end += 1;
+            end += c.len_utf8();
+            last = c;
         }
         end
     } else if rest.starts_with(":=") || rest.starts_with("..") {
@@ -322,8 +433,10 @@ fn token_before(src: &str, end: usize) -> Option<&str> {
     }
     let before = &src[..end];
     let word_start = before
-        .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.'))
-        .map_or(0, |i| i + 1);
+        .char_indices()
+        .rev()
+        .find(|&(_, c)| !(c.is_alphanumeric() || c == '_' || c == '.'))
+        .map_or(0, |(i, c)| i + c.len_utf8());
     if word_start < end {
         // `0..10`: the previous token of `)` search stays a number; trim a leading `..`.
         let w = &before[word_start..];

@@ -32,7 +32,7 @@ pub(crate) fn scan(src: &str) -> Trivia {
                     None => {
                         let open = if b == b'(' { "(*" } else { "/*" };
                         unclosed = Some(Diagnostic::error(
-                            format!("unclosed comment: `{open}` has no matching `{close}`"),
+                            format!("unclosed comment: `{open}` is never closed"),
                             Span::new(i, i + 2),
                         ));
                         bytes.len()
@@ -57,10 +57,12 @@ pub(crate) fn scan(src: &str) -> Trivia {
 impl Trivia {
     /// The first position at or after `pos` that is neither whitespace nor comment.
     pub fn skip(&self, src: &str, mut pos: usize) -> usize {
-        let bytes = src.as_bytes();
         loop {
-            while pos < bytes.len() && is_space(bytes, pos) {
-                pos += space_len(bytes, pos);
+            while let Some(c) = src.get(pos..).and_then(|r| r.chars().next()) {
+                if !(c.is_whitespace() || c == '\u{FEFF}') {
+                    break;
+                }
+                pos += c.len_utf8();
             }
             match self.comment_at(pos) {
                 Some(c) => pos = c.span.end.max(pos + 1),
@@ -71,11 +73,16 @@ impl Trivia {
 
     /// The end of the last token before `pos` (skipping whitespace and comments backwards).
     pub fn token_end_before(&self, src: &str, mut pos: usize) -> usize {
-        let bytes = src.as_bytes();
-        pos = pos.min(bytes.len());
+        pos = pos.min(src.len());
+        while !src.is_char_boundary(pos) {
+            pos -= 1;
+        }
         loop {
-            while pos > 0 && bytes[pos - 1].is_ascii_whitespace() {
-                pos -= 1;
+            while let Some(c) = src[..pos].chars().next_back() {
+                if !(c.is_whitespace() || c == '\u{FEFF}') {
+                    break;
+                }
+                pos -= c.len_utf8();
             }
             match self.comment_ending_at(pos) {
                 Some(c) if c.span.start < pos => pos = c.span.start,
@@ -109,20 +116,6 @@ impl Trivia {
     }
 }
 
-fn is_space(bytes: &[u8], pos: usize) -> bool {
-    matches!(bytes[pos], b' ' | b'\t' | b'\r' | b'\n' | 0x0C) || bytes[pos..].starts_with(BOM)
-}
-
-fn space_len(bytes: &[u8], pos: usize) -> usize {
-    if bytes[pos..].starts_with(BOM) {
-        BOM.len()
-    } else {
-        1
-    }
-}
-
-const BOM: &[u8] = "\u{FEFF}".as_bytes();
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -143,6 +136,6 @@ mod tests {
         let t = scan("x\n  (* open");
         let d = t.unclosed.unwrap();
         assert_eq!(d.span.start, 4);
-        assert!(d.message.contains("`(*` has no matching `*)`"));
+        assert_eq!(d.message, "unclosed comment: `(*` is never closed");
     }
 }
