@@ -89,9 +89,10 @@ pub(crate) struct OutVar {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum AOp {
     Const(f64),
+    /// An input proposition: `slot` indexes the per-evaluation fuzzification
+    /// table (input term offset + term), hedges `h0..h1`.
     In {
-        var: u32,
-        term: u32,
+        slot: u32,
         h0: u32,
         h1: u32,
     },
@@ -109,6 +110,10 @@ pub(crate) enum AOp {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct CRule {
     pub ops: (u32, u32),
+    /// The antecedent is `p1 p2 AND p3 AND …` (a left fold of AND over input
+    /// propositions), so evaluation may stop at the first zero: 0 is the
+    /// annihilator of every T-norm.
+    pub and_chain: bool,
     pub weight: f64,
     pub concl: (u32, u32),
 }
@@ -394,8 +399,17 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
                 });
             }
             let c1 = b.concl.len() as u32;
+            let ops = &b.ops[o0 as usize..o1 as usize];
+            let is_prop = |op: &AOp| matches!(op, AOp::In { .. } | AOp::Const(_));
+            let and_chain = !ops.is_empty()
+                && is_prop(&ops[0])
+                && ops.len() % 2 == 1
+                && ops[1..]
+                    .chunks(2)
+                    .all(|c| is_prop(&c[0]) && c[1] == AOp::And);
             b.rules.push(CRule {
                 ops: (o0, o1),
+                and_chain,
                 weight: r.weight.unwrap_or(1.0),
                 concl: (c0, c1),
             });
@@ -506,8 +520,7 @@ fn lower_antecedent(
             } else {
                 match var {
                     VarRef::In(i) => AOp::In {
-                        var: i as u32,
-                        term: term as u32,
+                        slot: (input_offset(inputs, i) + term) as u32,
                         h0,
                         h1,
                     },
@@ -536,6 +549,11 @@ fn lower_antecedent(
         }
     }
     Ok(())
+}
+
+/// Where input `i`'s terms start in the fuzzification table.
+pub(crate) fn input_offset(inputs: &[InputVar], i: usize) -> usize {
+    inputs[..i].iter().map(|v| v.terms.len()).sum()
 }
 
 fn sorted_pairs(v: &[(f64, f64)]) -> (Vec<f64>, Vec<f64>) {

@@ -246,7 +246,8 @@ fn quadrature(
     };
     // ASUM of PL terms is a polynomial of degree n between breakpoints.
     let n = acts.len();
-    let fixed_m = n / 2 + 1;
+    // x·μ has degree n + 1; m nodes are exact up to degree 2m − 1.
+    let fixed_m = (n + 3) / 2;
     let polynomial =
         o.all_pl && agg == SNorm::ProbabilisticSum && acts.iter().all(|a| pl::act_keeps_pl(a.act));
     let quad = if polynomial && fixed_m < gl.len() {

@@ -184,13 +184,17 @@ impl Mf {
                 if ge(x, xs[n - 1]) {
                     return h * ys[n - 1];
                 }
-                // First index with xs[i] >= x (std::lower_bound).
-                let lb = xs.partition_point(|&v| v < x);
+                // First index with xs[i] >= x (std::lower_bound); it exists
+                // because x < xs[n - 1] here.
+                let mut lb = 0;
+                while xs[lb] < x {
+                    lb += 1;
+                }
                 if eq(x, xs[lb]) {
                     return h * ys[lb];
                 }
-                // First index with xs[i] > x (std::upper_bound).
-                let ub = xs.partition_point(|&v| v <= x);
+                // Now xs[lb] > x, so std::upper_bound is lb as well.
+                let ub = lb;
                 let lo = lb - 1;
                 h * ((ys[ub] - ys[lo]) / (xs[ub] - xs[lo]) * (x - xs[lo]) + ys[lo])
             }

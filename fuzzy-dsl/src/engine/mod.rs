@@ -145,6 +145,8 @@ pub struct Engine {
     gl: Vec<Vec<(f64, f64)>>,
     /// Input values of the current evaluation (after LOCK : RANGE).
     xin: Vec<f64>,
+    /// Membership degree of every input term at the current inputs.
+    fz: Vec<f64>,
     /// `[value of each defuzzified variable…, last finite value of each…]`.
     mem: Vec<f64>,
     scratch: Scratch,
@@ -161,6 +163,7 @@ impl Engine {
         Ok(Engine {
             resolution: opts.resolution,
             xin: vec![f64::NAN; c.inputs.len()],
+            fz: vec![f64::NAN; c.inputs.iter().map(|v| v.terms.len()).sum()],
             mem: vec![f64::NAN; 2 * n_out],
             scratch: Scratch::with_capacity(c.cap_pl, c.cap_brk, c.cap_terms),
             input_names: c.input_names,
@@ -257,9 +260,21 @@ impl Engine {
             o.deg.fill(0.0);
         }
         let n = self.outs.len();
+        // Fuzzify every input term once (fuzzylite's formulas and tolerance).
+        let vars = Vars {
+            inputs: &self.xin,
+            outputs: &self.mem[..n],
+        };
+        let mut slot = 0;
+        for (i, v) in self.inputs.iter().enumerate() {
+            for t in &v.terms {
+                self.fz[slot] = t.eval(self.xin[i], MACHEPS, vars);
+                slot += 1;
+            }
+        }
         for b in &self.blocks {
             if b.enabled {
-                fire_block(b, &self.inputs, &mut self.outs, &self.xin, &self.mem[..n]);
+                fire_block(b, &self.fz, &mut self.outs);
             }
         }
         for k in 0..n {
@@ -384,46 +399,63 @@ fn apply_hedges(hs: &[Hedge], mut x: f64) -> f64 {
 }
 
 /// Evaluates every rule of a block and records the fired conclusions.
-fn fire_block(b: &CBlock, inputs: &[InputVar], outs: &mut [OutVar], xin: &[f64], vals: &[f64]) {
-    let vars = Vars {
-        inputs: xin,
-        outputs: vals,
-    };
+fn fire_block(b: &CBlock, fz: &[f64], outs: &mut [OutVar]) {
     let mut stack = [0.0f64; function::MAX_DEPTH];
-    for r in &b.rules {
-        let mut sp = 0usize;
-        for op in &b.ops[r.ops.0 as usize..r.ops.1 as usize] {
-            match *op {
-                AOp::Const(v) => {
-                    stack[sp] = v;
-                    sp += 1;
-                }
-                AOp::In { var, term, h0, h1 } => {
-                    let mu = inputs[var as usize].terms[term as usize].eval(
-                        xin[var as usize],
-                        MACHEPS,
-                        vars,
-                    );
-                    stack[sp] = apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu);
-                    sp += 1;
-                }
-                AOp::Out { var, term, h0, h1 } => {
-                    let mu = outs[var as usize].deg[term as usize];
-                    stack[sp] = apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu);
-                    sp += 1;
-                }
-                AOp::Not => stack[sp - 1] = 1.0 - stack[sp - 1],
-                AOp::And => {
-                    sp -= 1;
-                    stack[sp - 1] = tnorm(b.and, stack[sp - 1], stack[sp]);
-                }
-                AOp::Or => {
-                    sp -= 1;
-                    stack[sp - 1] = snorm(b.or, stack[sp - 1], stack[sp]);
+    let prop = |op: &AOp| -> f64 {
+        match *op {
+            AOp::Const(v) => v,
+            AOp::In { slot, h0, h1 } => {
+                let mu = fz[slot as usize];
+                if h0 == h1 {
+                    mu
+                } else {
+                    apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu)
                 }
             }
+            _ => unreachable!("not a proposition"),
         }
-        let antecedent = if sp > 0 { stack[sp - 1] } else { f64::NAN };
+    };
+    for r in &b.rules {
+        let ops = &b.ops[r.ops.0 as usize..r.ops.1 as usize];
+        let antecedent = if r.and_chain {
+            // Left fold of AND; stop at the first zero.
+            let mut acc = prop(&ops[0]);
+            let mut k = 1;
+            while k < ops.len() && acc != 0.0 {
+                acc = tnorm(b.and, acc, prop(&ops[k]));
+                k += 2;
+            }
+            acc
+        } else {
+            let mut sp = 0usize;
+            for op in ops {
+                match *op {
+                    AOp::Const(_) | AOp::In { .. } => {
+                        stack[sp] = prop(op);
+                        sp += 1;
+                    }
+                    AOp::Out { var, term, h0, h1 } => {
+                        let mu = outs[var as usize].deg[term as usize];
+                        stack[sp] = apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu);
+                        sp += 1;
+                    }
+                    AOp::Not => stack[sp - 1] = 1.0 - stack[sp - 1],
+                    AOp::And => {
+                        sp -= 1;
+                        stack[sp - 1] = tnorm(b.and, stack[sp - 1], stack[sp]);
+                    }
+                    AOp::Or => {
+                        sp -= 1;
+                        stack[sp - 1] = snorm(b.or, stack[sp - 1], stack[sp]);
+                    }
+                }
+            }
+            if sp > 0 {
+                stack[sp - 1]
+            } else {
+                f64::NAN
+            }
+        };
         let mut degree = r.weight * antecedent;
         if !is_gt(degree, 0.0) {
             continue;
@@ -433,7 +465,9 @@ fn fire_block(b: &CBlock, inputs: &[InputVar], outs: &mut [OutVar], xin: &[f64],
             if !o.enabled {
                 continue;
             }
-            degree = apply_hedges(&b.hedges[c.h0 as usize..c.h1 as usize], degree);
+            if c.h1 > c.h0 {
+                degree = apply_hedges(&b.hedges[c.h0 as usize..c.h1 as usize], degree);
+            }
             if c.weight <= 0.0 {
                 continue;
             }

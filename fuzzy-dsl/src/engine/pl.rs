@@ -14,7 +14,6 @@
 //! All functions write into caller-owned buffers (`clear` + `push` within the
 //! reserved capacity), so they do not allocate once the buffers are sized.
 
-use super::membership::interp;
 use crate::model::{Activation, SNorm};
 
 /// A point `(x, μ)`.
@@ -178,24 +177,83 @@ fn emit(op: SNorm, out: &mut Vec<Pt>, xl: f64, xr: f64, al: f64, ar: f64, bl: f6
     }
 }
 
+/// The current linear piece of a PL function during a left-to-right walk.
+struct Cursor<'a> {
+    p: &'a [Pt],
+    i: usize,
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+    slope: f64,
+}
+
+impl<'a> Cursor<'a> {
+    fn new(p: &'a [Pt]) -> Self {
+        let mut c = Cursor {
+            p,
+            i: usize::MAX,
+            x0: 0.0,
+            y0: 0.0,
+            x1: 0.0,
+            y1: 0.0,
+            slope: 0.0,
+        };
+        c.load(0);
+        c
+    }
+
+    fn load(&mut self, i: usize) {
+        if i == self.i || i + 1 >= self.p.len() {
+            self.i = i;
+            return;
+        }
+        self.i = i;
+        let ((x0, y0), (x1, y1)) = (self.p[i], self.p[i + 1]);
+        self.x0 = x0;
+        self.y0 = y0;
+        self.x1 = x1;
+        self.y1 = y1;
+        self.slope = if x1 > x0 { (y1 - y0) / (x1 - x0) } else { 0.0 };
+    }
+
+    /// Moves to the piece `[x0, x1)` holding `x` (the right limit at a jump);
+    /// false past the end.
+    #[inline]
+    fn seek(&mut self, x: f64) -> bool {
+        let mut i = self.i;
+        while i + 1 < self.p.len() && self.p[i + 1].0 <= x {
+            i += 1;
+        }
+        if i + 1 >= self.p.len() {
+            return false;
+        }
+        self.load(i);
+        true
+    }
+
+    #[inline]
+    fn at(&self, x: f64) -> f64 {
+        if x == self.x0 {
+            self.y0
+        } else if x == self.x1 {
+            self.y1
+        } else {
+            self.y0 + self.slope * (x - self.x0)
+        }
+    }
+}
+
 /// `op(a, b)` pointwise for PL functions on the same domain.
 pub(crate) fn merge(a: &[Pt], b: &[Pt], op: SNorm, out: &mut Vec<Pt>) {
     out.clear();
-    let (mut i, mut j) = (0usize, 0usize);
+    let mut ca = Cursor::new(a);
+    let mut cb = Cursor::new(b);
     let mut x = a[0].0;
-    loop {
-        while i + 1 < a.len() && a[i + 1].0 <= x {
-            i += 1;
-        }
-        while j + 1 < b.len() && b[j + 1].0 <= x {
-            j += 1;
-        }
-        if i + 1 >= a.len() || j + 1 >= b.len() {
-            break;
-        }
-        let xr = a[i + 1].0.min(b[j + 1].0);
-        let (al, ar) = (interp(a[i], a[i + 1], x), interp(a[i], a[i + 1], xr));
-        let (bl, br) = (interp(b[j], b[j + 1], x), interp(b[j], b[j + 1], xr));
+    while ca.seek(x) && cb.seek(x) {
+        let xr = ca.x1.min(cb.x1);
+        let (al, ar) = (ca.at(x), ca.at(xr));
+        let (bl, br) = (cb.at(x), cb.at(xr));
         emit(op, out, x, xr, al, ar, bl, br);
         x = xr;
     }
