@@ -116,8 +116,10 @@ pub fn ray_segment(origin: Point2<f64>, dir: Vector2<f64>, seg: &Segment) -> Opt
     let e = seg.b - seg.a;
     let w = seg.a - origin;
     let denom = cross(dir, e);
-    let scale = e.norm().max(w.norm()).max(1.0);
-    if denom.abs() <= EPS * e.norm().max(f64::MIN_POSITIVE) {
+    // A cheap size scale (max-abs norm) for the tolerances, without a square root.
+    let size = e.x.abs().max(e.y.abs());
+    let scale = size.max(w.x.abs()).max(w.y.abs()).max(1.0);
+    if denom.abs() <= EPS * size {
         // Parallel (or a point): only a collinear segment can be hit.
         if cross(w, dir).abs() > EPS * scale * 1e3 {
             return None;
@@ -130,13 +132,20 @@ pub fn ray_segment(origin: Point2<f64>, dir: Vector2<f64>, seg: &Segment) -> Opt
         }
         return Some(lo.max(0.0));
     }
-    let t = cross(w, e) / denom;
-    let u = cross(w, dir) / denom;
+    // origin + t·dir = a + u·e, solved with cross products; the tests are done on
+    // the numerators so that the division happens only for a hit.
+    let t_num = cross(w, e);
+    let u_num = cross(w, dir);
+    let (t_num, u_num, den) = if denom > 0.0 {
+        (t_num, u_num, denom)
+    } else {
+        (-t_num, -u_num, -denom)
+    };
     let tol = EPS * 1e3;
-    if t < -tol * scale || !(-tol..=1.0 + tol).contains(&u) {
+    if t_num < -tol * scale * den || u_num < -tol * den || u_num > (1.0 + tol) * den {
         return None;
     }
-    Some(t.max(0.0))
+    Some((t_num / den).max(0.0))
 }
 
 /// Distance along the ray `origin + t·dir` (`dir` unit) to the boundary of `disc`, or

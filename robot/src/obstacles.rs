@@ -10,7 +10,7 @@ use crate::geometry::{ray_segment, Segment};
 use nalgebra::{Point2, Vector2};
 
 /// Maps with more segments than this get a grid index in [`IndexKind::Auto`] mode.
-pub const GRID_THRESHOLD: usize = 48;
+pub const GRID_THRESHOLD: usize = 12;
 
 /// Default grid cell size, cm (about the sensor range).
 pub const DEFAULT_CELL: f64 = 30.0;
