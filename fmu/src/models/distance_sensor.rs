@@ -244,8 +244,31 @@ impl Model for DistanceSensor {
         serde_json::to_value(&self.state).map_err(|e| e.to_string())
     }
 
-    fn load_state(&mut self, state: serde_json::Value, _values: &Values) -> Result<(), String> {
+    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), String> {
         self.state = serde_json::from_value(state).map_err(|e| e.to_string())?;
+        // The map and the sensor parameters derive from the restored values, which may
+        // differ from this instance's (a state from another instance, or saved before
+        // a change): rebuild them as initialization does, keeping the restored memory.
+        // Values that never passed initialization leave the sensor unbuilt.
+        let built = (|| -> Result<_, String> {
+            let segs = obstacles::parse(values.string(vr::OBSTACLES))?;
+            let sensors = SensorParams {
+                range: values.real(vr::SENSOR_RANGE),
+                ..SensorParams::default()
+            };
+            sensors.validate()?;
+            let memory = memory_params(values, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)
+                .map_err(|e| e.message().to_string())?;
+            Ok((ObstacleMap::new(segs), sensors, memory))
+        })();
+        match built {
+            Ok((map, sensors, memory)) => {
+                self.map = Some(map);
+                self.sensors = sensors;
+                self.memory = memory;
+            }
+            Err(_) => self.map = None,
+        }
         Ok(())
     }
 }
