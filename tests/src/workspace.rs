@@ -10,11 +10,11 @@ use std::sync::{Arc, Mutex, OnceLock};
 /// The six models `wmr pack` writes, by file stem.
 pub const MODELS: [&str; 6] = [
     "Robot",
-    "Formation",
     "Kinematics",
     "DistanceSensor",
     "PositionDirection",
     "FuzzyController",
+    "Formation",
 ];
 
 /// The workspace root (the parent of this crate).

@@ -1,0 +1,72 @@
+//! Several instances per process: 8 instances on 8 threads, each with its own
+//! parameters, must give exactly what each gives alone.
+
+mod common;
+use common::*;
+use std::sync::{Arc, Barrier};
+
+const THREADS: usize = 8;
+const STEPS: usize = 300;
+
+/// The start values of variant `i`: the user values with the model's knob moved by
+/// `i` offsets.
+fn variant(fmu: &LoadedFmu, model: &str, i: usize) -> Vec<(String, Value)> {
+    let mut values = user_start_values(model);
+    let (name, offset) = knob(model);
+    let var = fmu
+        .description()
+        .variable(name)
+        .unwrap_or_else(|| panic!("{model}: no variable {name}"));
+    let base: f64 = values
+        .iter()
+        .find(|(n, _)| n == name)
+        .and_then(|(_, v)| v.as_real())
+        .unwrap_or_else(|| var.start.as_deref().unwrap_or("0").parse().unwrap());
+    values.retain(|(n, _)| n != name);
+    values.push((name.to_owned(), Value::Real(base + offset * i as f64)));
+    values
+}
+
+fn run(fmu: &Arc<LoadedFmu>, name: &str, start: &[(String, Value)]) -> Vec<Vec<(String, Value)>> {
+    let inst = ready_with(fmu, name, start);
+    let h = step_size(fmu);
+    let out = sequences::steps(&inst, 0.0, h, STEPS).unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert_eq!(inst.terminate(), Status::Ok);
+    out
+}
+
+#[test]
+fn eight_instances_on_eight_threads_match_single_instance_runs() {
+    for model in MODELS {
+        let fmu = loaded(model);
+        let variants: Vec<_> = (0..THREADS).map(|i| variant(&fmu, model, i)).collect();
+        let alone: Vec<_> = variants
+            .iter()
+            .enumerate()
+            .map(|(i, v)| run(&fmu, &format!("{model}-alone-{i}"), v))
+            .collect();
+        assert!(
+            alone[0] != alone[1],
+            "{model}: variants do not differ, the test proves nothing"
+        );
+        let barrier = Arc::new(Barrier::new(THREADS));
+        let handles: Vec<_> = variants
+            .into_iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let fmu = Arc::clone(&fmu);
+                let barrier = Arc::clone(&barrier);
+                std::thread::spawn(move || {
+                    barrier.wait();
+                    run(&fmu, &format!("{model}-thread-{i}"), &v)
+                })
+            })
+            .collect();
+        for (i, h) in handles.into_iter().enumerate() {
+            let together = h
+                .join()
+                .unwrap_or_else(|_| panic!("{model}: thread {i} panicked"));
+            assert_same_run(&format!("{model} thread {i}"), &together, &alone[i]);
+        }
+    }
+}
