@@ -1,6 +1,8 @@
 //! Parsing speed on a generated 10,000-rule file (IEC style and fuzzylite style).
 //!
-//! `cargo bench -p fuzzy-dsl --bench parse` prints the throughput in MiB/s.
+//! `cargo bench -p fuzzy-dsl --bench parse` prints the throughput in MiB/s (wall
+//! clock, so run it on an otherwise idle machine). The model is dropped outside
+//! the timed part: freeing it is not parsing.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use std::fmt::Write as _;
@@ -109,10 +111,10 @@ fn bench(c: &mut Criterion) {
         g.throughput(Throughput::Bytes(src.len() as u64));
         g.sample_size(20);
         g.bench_function("parse", |b| {
-            b.iter(|| fuzzy_dsl::parse::parse(black_box(&src)))
+            b.iter_with_large_drop(|| fuzzy_dsl::parse::parse(black_box(&src)))
         });
         g.bench_function("parse_and_validate", |b| {
-            b.iter(|| fuzzy_dsl::load(black_box(&src)))
+            b.iter_with_large_drop(|| fuzzy_dsl::load(black_box(&src)))
         });
         g.finish();
     }

@@ -4,6 +4,7 @@
 //! still produced (marked `poisoned` where a value had to be made up) so that
 //! later statements and the validator see as much of the file as possible.
 
+use super::assemble::Assembler;
 use super::grammar::Rule as R;
 use super::names::{self, did_you_mean};
 use crate::diag::Diagnostic;
@@ -134,6 +135,16 @@ impl Stmt {
     }
 }
 
+/// `[NOT] [hedges…] term [WITH w]` after `x IS`.
+struct IsPart {
+    negated: bool,
+    not_span: Span,
+    hedges: Vec<Hedge>,
+    term: String,
+    term_span: Span,
+    weight: Option<f64>,
+}
+
 /// Lowering state: where the text sits in the file, and the diagnostics so far.
 pub(crate) struct Lower {
     /// Byte offset of the parsed text within the file.
@@ -162,14 +173,14 @@ impl Lower {
     fn enter(&mut self, p: &P) -> bool {
         self.calls += 1;
         if self.calls > 8 * MAX_DEPTH {
-            self.too_deep(p);
+            let s = self.span(p);
+            self.too_deep(s);
             return false;
         }
         true
     }
 
-    fn too_deep(&mut self, p: &P) {
-        let s = self.span(p);
+    fn too_deep(&mut self, s: Span) {
         if !self
             .diags
             .iter()
@@ -189,7 +200,7 @@ impl Lower {
     }
 
     /// Lowers every statement under `p` (a whole `file`, a block, or one `statement`).
-    pub fn walk(&mut self, p: P, out: &mut Vec<Stmt>) {
+    pub fn walk(&mut self, p: P, out: &mut Assembler) {
         match p.as_rule() {
             R::file
             | R::function_block
@@ -589,12 +600,12 @@ impl Lower {
     /// An expression and the depth of its tree (checked against [`MAX_DEPTH`]).
     fn expr_depth(&mut self, p: P) -> Option<(FnExpr, usize)> {
         let ok = self.enter(&p);
-        let at = p.clone();
+        let at = self.span(&p);
         let r = if ok { self.expr_inner(p) } else { None };
         self.calls -= 1;
         match r {
             Some((_, d)) if d > MAX_DEPTH => {
-                self.too_deep(&at);
+                self.too_deep(at);
                 None
             }
             r => r,
@@ -775,12 +786,12 @@ impl Lower {
     /// A condition and the depth of its tree (checked against [`MAX_DEPTH`]).
     fn condition_depth(&mut self, p: P) -> Option<(Antecedent, usize)> {
         let ok = self.enter(&p);
-        let at = p.clone();
+        let at = self.span(&p);
         let r = if ok { self.condition_inner(p) } else { None };
         self.calls -= 1;
         match r {
             Some((_, d)) if d > MAX_DEPTH => {
-                self.too_deep(&at);
+                self.too_deep(at);
                 None
             }
             r => r,
@@ -844,15 +855,14 @@ impl Lower {
             R::proposition => {
                 let mut inner = p.into_inner();
                 let var = inner.next()?;
-                let words = inner.find(|c| c.as_rule() == R::words)?;
-                let (negated, hedges, term, term_span) = self.words(words, true)?;
+                let part = self.is_part(inner, true)?;
                 let prop = Proposition {
                     var: var.as_str().to_string(),
                     var_span: self.span(&var),
-                    negated,
-                    hedges,
-                    term,
-                    term_span,
+                    negated: part.negated,
+                    hedges: part.hedges,
+                    term: part.term,
+                    term_span: part.term_span,
                 };
                 Some((Antecedent::Is(prop), 1))
             }
@@ -863,83 +873,67 @@ impl Lower {
     fn conclusion(&mut self, p: P) -> Option<Conclusion> {
         let mut inner = p.into_inner();
         let var = inner.next()?;
-        let mut out = None;
-        let mut weight = None;
-        for c in inner {
-            match c.as_rule() {
-                R::words => {
-                    let ws = self.span(&c);
-                    let (negated, hedges, term, term_span) = self.words(c, false)?;
-                    if negated {
-                        self.err(
-                            "a conclusion cannot be negated: NOT belongs in the IF part",
-                            ws,
-                        );
-                    }
-                    out = Some((hedges, term, term_span));
-                }
-                R::number => weight = Some(number(&c)),
-                _ => {}
-            }
+        let part = self.is_part(inner, false)?;
+        if part.negated {
+            self.err(
+                "a conclusion cannot be negated: NOT belongs in the IF part",
+                part.not_span,
+            );
         }
-        let (hedges, term, term_span) = out?;
         Some(Conclusion {
             var: var.as_str().to_string(),
             var_span: self.span(&var),
-            hedges,
-            term,
-            term_span,
-            weight,
+            hedges: part.hedges,
+            term: part.term,
+            term_span: part.term_span,
+            weight: part.weight,
         })
     }
 
-    /// `[NOT] [hedges…] term` → (negated, hedges, term, term span).
-    fn words(&mut self, p: P, antecedent: bool) -> Option<(bool, Vec<Hedge>, String, Span)> {
-        let span = self.span(&p);
-        let words: Vec<P> = p.into_inner().collect();
-        let mut rest = &words[..];
-        let negated = rest.first().is_some_and(|w| w.as_rule() == R::word_not);
-        if negated {
-            rest = &rest[1..];
-        }
-        let Some((last, hedge_words)) = rest.split_last() else {
-            self.err(
-                "expected a term name after IS NOT",
-                Span::new(span.end, span.end),
-            );
-            return None;
+    /// What follows `x IS`: `[NOT] [hedges…] term [WITH w]`.
+    fn is_part(&mut self, inner: pest::iterators::Pairs<R>, antecedent: bool) -> Option<IsPart> {
+        let mut part = IsPart {
+            negated: false,
+            not_span: Span::default(),
+            hedges: Vec::new(),
+            term: String::new(),
+            term_span: Span::default(),
+            weight: None,
         };
-        let mut hedges = Vec::with_capacity(hedge_words.len());
         let mut ok = true;
-        for w in hedge_words {
-            match self.hedge(w) {
-                Some(h) => hedges.push(h),
-                None => ok = false,
+        for c in inner {
+            match c.as_rule() {
+                R::k_not => {
+                    part.negated = true;
+                    part.not_span = self.span(&c);
+                }
+                R::hedge => match self.hedge(&c) {
+                    Some(h) => part.hedges.push(h),
+                    None => ok = false,
+                },
+                R::term_ident => {
+                    part.term_span = self.span(&c);
+                    if c.as_str().eq_ignore_ascii_case("any") {
+                        if !antecedent {
+                            self.err(
+                                "`any` can only be used in the IF part of a rule",
+                                part.term_span,
+                            );
+                            return None;
+                        }
+                        part.hedges.push(Hedge::Any);
+                    } else {
+                        part.term = c.as_str().to_string();
+                    }
+                }
+                R::number => part.weight = Some(number(&c)),
+                _ => {}
             }
         }
-        let last_span = self.span(last);
-        if last.as_rule() == R::word_not {
-            self.err(
-                "expected a term name after NOT",
-                Span::new(last_span.end, last_span.end),
-            );
-            return None;
-        }
-        if last.as_str().eq_ignore_ascii_case("any") {
-            if !antecedent {
-                self.err("`any` can only be used in the IF part of a rule", last_span);
-                return None;
-            }
-            hedges.push(Hedge::Any);
-            return ok.then(|| (negated, hedges, String::new(), last_span));
-        }
-        ok.then(|| (negated, hedges, last.as_str().to_string(), last_span))
+        ok.then_some(part)
     }
 
     fn hedge(&mut self, w: &P) -> Option<Hedge> {
-        if w.as_rule() == R::word_not {
-            return Some(Hedge::Not);
-        }
         let found = names::lookup(names::HEDGES, w.as_str());
         if found.is_none() {
             let all = names::names(names::HEDGES);

@@ -48,14 +48,10 @@ fn parse_with(src: &str, statementwise: bool) -> Result<FclFile, Vec<Diagnostic>
     match whole {
         Some(Ok(mut pairs)) => {
             let mut lower = Lower::new(0);
-            let mut stmts = Vec::new();
             if let Some(p) = pairs.next() {
-                lower.walk(p, &mut stmts);
+                lower.walk(p, &mut asm);
             }
             diags.append(&mut lower.diags);
-            for s in stmts {
-                asm.push(s);
-            }
         }
         Some(Err(e)) => {
             fast_error = Some(e);
@@ -126,17 +122,14 @@ fn recover(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diag
                 continue;
             }
         }
-        match FclParser::parse(Rule::statement, &src[pos..]) {
+        let limit = statement_limit(src, trivia, pos, asm.in_var_section());
+        match FclParser::parse(Rule::statement, &src[pos..limit]) {
             Ok(mut pairs) => {
                 let Some(p) = pairs.next() else { break };
                 let end = pos + p.as_span().end();
                 let mut lower = Lower::new(pos);
-                let mut stmts = Vec::new();
-                lower.walk(p, &mut stmts);
+                lower.walk(p, asm);
                 diags.append(&mut lower.diags);
-                for s in stmts {
-                    asm.push(s);
-                }
                 pos = end.max(next_char(src, pos));
             }
             Err(_) if asm.in_var_section() && keyword_like(src, pos, asm).is_some() => {
@@ -224,7 +217,8 @@ fn misspelt(
     let Some(base) = (pos + tok.len()).checked_sub(width) else {
         return resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos));
     };
-    let fixed = format!("{kw:<width$}{}", &src[pos + tok.len()..]);
+    let limit = statement_limit(src, trivia, pos, asm.in_var_section());
+    let fixed = format!("{kw:<width$}{}", &src[pos + tok.len()..limit]);
     match FclParser::parse(Rule::statement, &fixed) {
         Ok(mut pairs) => {
             let Some(p) = pairs.next() else {
@@ -232,12 +226,8 @@ fn misspelt(
             };
             let end = base + p.as_span().end();
             let mut lower = Lower::new(base);
-            let mut stmts = Vec::new();
-            lower.walk(p, &mut stmts);
+            lower.walk(p, asm);
             diags.append(&mut lower.diags);
-            for s in stmts {
-                asm.push(s);
-            }
             end.max(pos + tok.len())
         }
         Err(_) => resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos)),
@@ -302,6 +292,23 @@ const STARTERS: &[&str] = &[
     "LOCK",
     "RULE",
 ];
+
+/// Where the statement at `pos` must end at the latest: the next line that starts
+/// a statement (an OPTION body may hold anything, so it runs to the end). Parsing
+/// only up to there keeps the statement-wise pass linear in the file size.
+fn statement_limit(src: &str, trivia: &Trivia, pos: usize, in_var: bool) -> usize {
+    let first = syntax::token_at(src, pos).unwrap_or("");
+    if first.eq_ignore_ascii_case("OPTION") || first.eq_ignore_ascii_case("OPTIONS") {
+        return src.len();
+    }
+    let line_end = src[pos..].find('\n').map_or(src.len(), |i| pos + i);
+    if line_end >= src.len() {
+        return src.len();
+    }
+    let next = resync(src, trivia, line_end, in_var);
+    // `resync` lands on a token; the statement may use the whitespace before it.
+    next.max(line_end)
+}
 
 /// Where to try the next statement after an error at `from`: after a `;` later on
 /// the same line, else the first later line that starts with a statement.

@@ -112,6 +112,19 @@ pub(crate) fn diagnose(err: &Error<R>, cx: &Context) -> Diagnostic {
                 Span::new(prev_start, prev_end),
             );
         }
+        // `THEN IS b`: a keyword where a variable should be (it was taken as the name).
+        if let Some(p) = prev.filter(|p| {
+            positives.contains(&R::k_is) && RULE_WORDS.iter().any(|k| k.eq_ignore_ascii_case(p))
+        }) {
+            return Diagnostic::error(
+                format!(
+                    "expected a variable name after {}, found {}",
+                    show(before_prev),
+                    show(Some(p))
+                ),
+                Span::new(prev_start, prev_end),
+            );
+        }
         let after_term = positives.contains(&R::k_then) || positives.contains(&R::conclusion_sep);
         if after_term
             && is_word(tok)
@@ -154,12 +167,11 @@ pub(crate) fn diagnose(err: &Error<R>, cx: &Context) -> Diagnostic {
     // term); they are never what the user missed.
     let continues = prev.is_some_and(|p| is_word(p) && !KEYWORDS.contains(&prev_kw));
     for r in &positives {
-        if continues
-            && matches!(
-                r,
-                R::term_ident | R::hedge | R::word_not | R::words | R::k_not
-            )
-        {
+        // `x IS NOT t`: NOT is optional there; the missing piece is the term.
+        if matches!(r, R::k_not | R::hedge) && positives.contains(&R::term_ident) {
+            continue;
+        }
+        if continues && matches!(r, R::term_ident | R::hedge | R::k_not) {
             continue;
         }
         match describe(*r, prev_kw) {
@@ -263,7 +275,7 @@ fn describe(r: R, prev: &str) -> Phrase {
         R::k_is => Keyword("IS"),
         R::k_and => Keyword("AND"),
         R::k_or => Keyword("OR"),
-        R::k_not | R::word_not => Keyword("NOT"),
+        R::k_not => Keyword("NOT"),
         R::k_with => Keyword("WITH"),
         R::k_singletons => Keyword("SINGLETONS"),
         R::k_function => Keyword("FUNCTION"),
@@ -282,7 +294,6 @@ fn describe(r: R, prev: &str) -> Phrase {
         R::condition | R::proposition => w("a condition (`variable IS term`)"),
         R::conclusions | R::conclusion => w("a conclusion (`variable IS term`)"),
         R::conclusion_sep => w("`,` or AND"),
-        R::words => w("a term name"),
         R::rule_ident => w("a variable name"),
         R::term_ident | R::hedge => w("a term name"),
         R::ident => match prev {
