@@ -478,7 +478,8 @@ fn a_malformed_obstacles_string_is_refused() {
 #[test]
 fn a_malformed_fcl_rule_base_is_refused_with_its_diagnostic() {
     let broken = "FUNCTION_BLOCK broken\nVAR_INPUT\n  d : REAL;\nEND_VAR\nRULEBLOCK r\n  RULE 1 : IF d IS near THEN;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
-    string_param_refused("Robot", "rules", broken, &["rules"]);
+    // The language's diagnostic points at line 6, the rule without a conclusion.
+    string_param_refused("Robot", "rules", broken, &["rules:6:", "then"]);
     string_param_refused("Robot", "rules", "no_such_file.fcl", &["no_such_file.fcl"]);
 }
 
@@ -535,4 +536,31 @@ fn deserializing_random_bytes_or_a_truncated_blob_is_an_error() {
         inst2.set_state(&restored).unwrap();
         assert_still_works(model);
     }
+}
+
+#[test]
+fn a_corrupted_fcl_resource_makes_instantiate_return_null_with_the_diagnostic() {
+    let unpacked = workspace::unpack_fresh("FuzzyController", "corrupt");
+    let fcl = std::fs::read_dir(&unpacked.resources)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|x| x == "fcl"))
+        .expect("FuzzyController ships an .fcl resource");
+    let text = std::fs::read_to_string(&fcl).unwrap();
+    // Break one rule: the term is no longer declared.
+    let broken = text.replacen("IS ", "IS undeclared_term_xyz OR x IS ", 1);
+    assert_ne!(broken, text);
+    std::fs::write(&fcl, broken).unwrap();
+    let fmu = LoadedFmu::load(unpacked).unwrap();
+    let err = fmu
+        .instantiate("corrupt")
+        .expect_err("corrupt FCL accepted");
+    // The language's own diagnostic, with file, line and column.
+    assert_logged(
+        "FuzzyController",
+        &err.logs,
+        Status::Error,
+        &[".fcl:", "undefined term", "undeclared_term_xyz"],
+    );
+    assert_still_works("FuzzyController");
 }
