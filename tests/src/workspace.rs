@@ -71,12 +71,51 @@ pub fn scratch_dir() -> &'static Path {
     })
 }
 
-/// Runs `wmr pack --out DIR` once per test executable and returns DIR.
+/// A fingerprint of the build that `wmr pack` packages: the `wmr` binary and every
+/// `libfmu.so` it may pick up, by path, size and modification time.
+fn build_fingerprint(wmr: &Path) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    let dir = profile_dir();
+    for file in [
+        wmr.to_owned(),
+        dir.join("libfmu.so"),
+        dir.join("deps").join("libfmu.so"),
+    ] {
+        file.hash(&mut h);
+        if let Ok(meta) = std::fs::metadata(&file) {
+            meta.len().hash(&mut h);
+            meta.modified().ok().hash(&mut h);
+        }
+    }
+    std::env::var_os("WMR_FMU_LIB").hash(&mut h);
+    h.finish()
+}
+
+/// Runs `wmr pack --out DIR` and returns DIR. The result is shared by every test
+/// executable of the same build (cargo runs them one after another), keyed by
+/// [`build_fingerprint`], so a rebuilt `wmr` or `libfmu.so` is always repacked.
 pub fn packed_dir() -> &'static Path {
     static PACKED: OnceLock<PathBuf> = OnceLock::new();
     PACKED.get_or_init(|| {
-        let out = scratch_dir().join("packed");
         let wmr = wmr_binary();
+        let root = profile_dir().join("fmihost-packed");
+        let key = format!("{:016x}", build_fingerprint(&wmr));
+        let done = root.join(&key);
+        if done.join(".complete").is_file() {
+            return done;
+        }
+        let _ = std::fs::create_dir_all(&root);
+        if let Ok(entries) = std::fs::read_dir(&root) {
+            for e in entries.flatten() {
+                // Keep this build's result and other processes' packings in progress.
+                if !e.file_name().to_string_lossy().ends_with(key.as_str()) {
+                    let _ = std::fs::remove_dir_all(e.path());
+                }
+            }
+        }
+        let out = root.join(format!("tmp-{}-{key}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
         let result = Command::new(&wmr)
             .arg("pack")
             .arg("--out")
@@ -92,7 +131,17 @@ pub fn packed_dir() -> &'static Path {
             String::from_utf8_lossy(&result.stdout),
             String::from_utf8_lossy(&result.stderr)
         );
-        out
+        std::fs::write(out.join(".complete"), b"").expect("mark packing complete");
+        // Publish atomically; if another process won the race, use its copy.
+        if std::fs::rename(&out, &done).is_err() {
+            let _ = std::fs::remove_dir_all(&out);
+            assert!(
+                done.join(".complete").is_file(),
+                "cannot publish {}",
+                done.display()
+            );
+        }
+        done
     })
 }
 

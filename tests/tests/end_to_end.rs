@@ -262,3 +262,44 @@ print(json.dumps({n: numpy.asarray(r[n], dtype='<f8').view('<u8').tolist() for n
         }
     }
 }
+
+#[test]
+fn logging_follows_logging_on_and_set_debug_logging_categories() {
+    let fmu = loaded("Kinematics");
+    let h = step_size(&fmu);
+    // loggingOn = false (as fmpy instantiates): no call traces, but refusals still say why.
+    let mut opts = fmu.options("quiet");
+    opts.logging_on = false;
+    let quiet = fmu.instantiate_with(&opts).unwrap();
+    assert_eq!(quiet.setup(None, 0.0, None), Status::Ok);
+    assert_eq!(quiet.init(), Status::Ok);
+    assert_eq!(quiet.step(0.0, h), Status::Ok);
+    assert!(quiet.logs().is_empty(), "{:#?}", quiet.logs());
+    assert_eq!(quiet.step(0.0, h), Status::Error);
+    assert_logged("quiet", &quiet.logs(), Status::Error, &["fmi2DoStep"]);
+
+    // Switching on one category shows exactly that category.
+    let inst = fmu.instantiate_with(&opts).unwrap();
+    assert_eq!(inst.set_debug_logging(true, &["logCalls"]), Status::Ok);
+    assert_eq!(inst.setup(None, 0.0, None), Status::Ok);
+    assert_eq!(inst.init(), Status::Ok);
+    assert_eq!(inst.step(0.0, h), Status::Ok);
+    let logs = inst.take_logs();
+    assert_logged("logCalls", &logs, Status::Ok, &["fmi2DoStep"]);
+    assert!(logs.iter().all(|m| m.category == "logCalls"), "{logs:#?}");
+    // ...and off again.
+    assert_eq!(inst.set_debug_logging(false, &["logCalls"]), Status::Ok);
+    assert_eq!(inst.step(h, h), Status::Ok);
+    assert!(inst.take_logs().is_empty());
+    // An unknown category is a warning that names it.
+    assert_eq!(
+        inst.set_debug_logging(true, &["logNoSuchThing"]),
+        Status::Warning
+    );
+    assert_logged(
+        "unknown",
+        &inst.logs(),
+        Status::Warning,
+        &["logNoSuchThing"],
+    );
+}
