@@ -50,10 +50,24 @@ fuzzylite_ns() {
     }'
 }
 
+# Prints ns per evaluation from `fcl bench`; its warnings go to a log shown on failure.
 fcl_ns() {
-  "$FCL" bench "$@" --seconds "$FCL_SECONDS" | sed -n 's/^ns per evaluation: //p'
+  if ! "$FCL" bench "$@" --seconds "$FCL_SECONDS" 2>"$work/fcl.log" >"$work/fcl.out"; then
+    cat "$work/fcl.log" >&2
+    return 1
+  fi
+  sed -n 's/^ns per evaluation: //p' "$work/fcl.out"
 }
 
+# Fails unless $2 is a positive number.
+need_number() {
+  if ! awk -v x="$2" 'BEGIN { exit !(x + 0 > 0) }'; then
+    echo "vs_fuzzylite.sh: no timing from $1 (got '$2')" >&2
+    exit 1
+  fi
+}
+
+ratios=()
 printf '%-28s %6s %6s %12s %12s %12s %10s %10s\n' file inputs rules \
   'fuzzylite ns' 'fcl@100 ns' 'fcl exact ns' 'x (@100)' 'x (exact)'
 for f in "${files[@]}"; do
@@ -82,8 +96,15 @@ for f in "${files[@]}"; do
   fl=$(fuzzylite_ns "$fll" "$inputs")
   r100=$(fcl_ns "$f" --input "$inputs" --resolution 100)
   exact=$(fcl_ns "$f" --input "$inputs")
+  need_number "fuzzylite benchmark on $f" "$fl"
+  need_number "fcl bench --resolution 100 on $f" "$r100"
+  need_number "fcl bench on $f" "$exact"
+  ratios+=("$fl $r100 $exact")
   awk -v n="$name" -v ni="$n_inputs" -v nr="$n_rules" -v fl="$fl" -v a="$r100" -v b="$exact" \
     'BEGIN { printf "%-28s %6d %6d %12.1f %12.1f %12.1f %10.1f %10.1f\n", n, ni, nr, fl, a, b, fl / a, fl / b }'
 done
+printf '%s\n' "${ratios[@]}" | awk '
+  { a += log($1 / $2); b += log($1 / $3); n++ }
+  END { printf "%-28s %6s %6s %12s %12s %12s %10.1f %10.1f\n", "geometric mean", "", "", "", "", "", exp(a / n), exp(b / n) }'
 echo "x = fuzzylite ns per evaluation / fcl ns per evaluation (higher is faster);"
 echo "$ROWS random rows per file, fuzzylite: $RUNS passes, fcl: ${FCL_SECONDS}s per measurement."

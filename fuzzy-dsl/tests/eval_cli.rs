@@ -276,6 +276,24 @@ fn table_errors_name_the_line_and_exit_1() {
         &["<stdin>:2:", "`1,5` is not a number"],
     );
     assert_table_error("", &["the table is empty"]);
+    let latin1 = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("eval_cli/latin1.fld");
+    std::fs::write(&latin1, b"temp hum\n1 2\n3 \xb04\n").unwrap();
+    let rules = scratch("room_latin1.fcl", FCL);
+    let out = fcl(
+        &[
+            "eval",
+            rules.to_str().unwrap(),
+            "--input",
+            latin1.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("latin1.fld:3: error: the line is not valid UTF-8"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]

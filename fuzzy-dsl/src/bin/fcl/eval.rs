@@ -315,7 +315,7 @@ pub(crate) fn evaluate_table(
     digits: u8,
 ) -> Result<(), EvalError> {
     let mut reader = BufReader::new(table);
-    let mut line = String::new();
+    let mut bytes = Vec::new();
     let mut line_no = 0;
     let mut columns = None;
     let mut inputs = vec![f64::NAN; engine.input_names().len()];
@@ -327,17 +327,22 @@ pub(crate) fn evaluate_table(
         if reader.buffer().is_empty() {
             out.flush()?;
         }
-        line.clear();
-        if reader.read_line(&mut line)? == 0 {
+        bytes.clear();
+        if reader.read_until(b'\n', &mut bytes)? == 0 {
             break;
         }
         line_no += 1;
-        if is_skipped(&line) {
+        let line = std::str::from_utf8(&bytes).map_err(|_| {
+            EvalError::Table(format!(
+                "{origin}:{line_no}: error: the line is not valid UTF-8"
+            ))
+        })?;
+        if is_skipped(line) {
             continue;
         }
         let Some(cols) = &columns else {
             columns = Some(
-                Columns::from_header(engine, &line, origin, line_no).map_err(EvalError::Table)?,
+                Columns::from_header(engine, line, origin, line_no).map_err(EvalError::Table)?,
             );
             let names: Vec<&str> = engine
                 .input_names()
@@ -348,7 +353,7 @@ pub(crate) fn evaluate_table(
             writeln!(out, "{}", names.join(" "))?;
             continue;
         };
-        cols.read_row(engine, &line, origin, line_no, &mut inputs)
+        cols.read_row(engine, line, origin, line_no, &mut inputs)
             .map_err(EvalError::Table)?;
         engine.evaluate(&inputs, &mut outputs);
         text.clear();
