@@ -3,7 +3,7 @@
 //!
 //! The logger the FMU sees is `fmihost_logger` from `csrc/logger_shim.c`, a true C
 //! variadic function that formats with `vsnprintf` and forwards the text to
-//! [`record_message`]. The component environment is a pointer to the instance's
+//! `record_message`. The component environment is a pointer to the instance's
 //! [`LogSink`]; messages that arrive with a NULL environment (as fmpy passes) go to
 //! [`orphan_messages`].
 

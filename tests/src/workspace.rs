@@ -94,7 +94,7 @@ fn build_fingerprint(wmr: &Path) -> u64 {
 
 /// Runs `wmr pack --out DIR` and returns DIR. The result is shared by every test
 /// executable of the same build (cargo runs them one after another), keyed by
-/// [`build_fingerprint`], so a rebuilt `wmr` or `libfmu.so` is always repacked.
+/// `build_fingerprint`, so a rebuilt `wmr` or `libfmu.so` is always repacked.
 pub fn packed_dir() -> &'static Path {
     static PACKED: OnceLock<PathBuf> = OnceLock::new();
     PACKED.get_or_init(|| {
