@@ -12,11 +12,22 @@ const STEPS: usize = 300;
 /// `i` offsets.
 fn variant(fmu: &LoadedFmu, model: &str, i: usize) -> Vec<(String, Value)> {
     let mut values = user_start_values(model);
-    let (name, offset) = knob(model);
-    let var = fmu
-        .description()
-        .variable(name)
-        .unwrap_or_else(|| panic!("{model}: no variable {name}"));
+    let (mut name, offset) = knob(model);
+    if fmu.description().variable(name).is_none() {
+        // Fall back to the first numeric Real parameter or input.
+        name = fmu
+            .description()
+            .variables
+            .iter()
+            .find(|v| {
+                v.var_type == integration_tests::model_description::VarType::Real
+                    && matches!(v.causality.as_str(), "parameter" | "input")
+                    && v.start.as_deref().is_some_and(|s| s.parse::<f64>().is_ok())
+            })
+            .map(|v| v.name.as_str())
+            .unwrap_or_else(|| panic!("{model}: no Real parameter or input to vary"));
+    }
+    let var = fmu.description().variable(name).unwrap();
     let base: f64 = values
         .iter()
         .find(|(n, _)| n == name)

@@ -48,10 +48,18 @@ fn instantiate_with_null_callbacks_returns_null() {
 
 #[test]
 fn instantiate_with_an_unreadable_resource_location_returns_null_and_logs_why() {
-    // The models that read their resources (the bundled rule base) must refuse to
-    // come up without them.
-    for model in ["Robot", "FuzzyController"] {
+    // The models that ship resources (their rule bases) must refuse to come up
+    // without them.
+    let mut checked = Vec::new();
+    for model in MODELS {
         let fmu = loaded(model);
+        let ships_resources = std::fs::read_dir(&fmu.unpacked.resources)
+            .map(|mut d| d.next().is_some())
+            .unwrap_or(false);
+        if !ships_resources {
+            continue;
+        }
+        checked.push(model);
         for uri in [
             "file:///nonexistent/fmihost/resources".to_owned(),
             "file:///nonexistent/fmihost/resources/".to_owned(),
@@ -75,6 +83,9 @@ fn instantiate_with_an_unreadable_resource_location_returns_null_and_logs_why() 
         let err = fmu.instantiate_with(&opts).expect_err(model);
         assert_logged(model, &err.logs, Status::Error, &["resource"]);
         assert_still_works(model);
+    }
+    for needed in ["Robot", "FuzzyController"] {
+        assert!(checked.contains(&needed), "{needed} ships no resources/");
     }
 }
 
