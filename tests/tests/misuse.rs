@@ -575,3 +575,49 @@ fn a_corrupted_fcl_resource_makes_instantiate_return_null_with_the_diagnostic() 
     );
     assert_still_works("FuzzyController");
 }
+
+#[test]
+fn a_null_component_is_refused_by_every_function() {
+    for model in MODELS {
+        let fmu = loaded(model);
+        let api = *fmu.library.api();
+        let c = integration_tests::library::null_component();
+        let vr = [0u32];
+        let mut real = [0.0f64];
+        let mut int = [0i32];
+        let mut text: [FmiString; 1] = [std::ptr::null()];
+        let mut state: FmuStatePtr = std::ptr::null_mut();
+        let mut size = 0usize;
+        // SAFETY: a NULL component must be rejected before anything is dereferenced;
+        // all other pointers are valid one-element buffers.
+        let statuses = unsafe {
+            [
+                (api.set_debug_logging)(c, 1, 0, std::ptr::null()),
+                (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+                (api.enter_initialization_mode)(c),
+                (api.exit_initialization_mode)(c),
+                (api.terminate)(c),
+                (api.reset)(c),
+                (api.get_real)(c, vr.as_ptr(), 1, real.as_mut_ptr()),
+                (api.set_integer)(c, vr.as_ptr(), 1, int.as_ptr()),
+                (api.get_string)(c, vr.as_ptr(), 1, text.as_mut_ptr()),
+                (api.get_fmu_state)(c, &mut state),
+                (api.serialized_fmu_state_size)(c, state, &mut size),
+                (api.do_step)(c, 0.0, 0.1, 1),
+                (api.get_boolean_status)(c, FMI2_TERMINATED, int.as_mut_ptr()),
+                (api.get_real_status)(c, FMI2_LAST_SUCCESSFUL_TIME, real.as_mut_ptr()),
+            ]
+        };
+        for (i, raw) in statuses.into_iter().enumerate() {
+            assert_eq!(
+                Status::from_raw(raw),
+                Status::Error,
+                "{model}: call {i} with NULL"
+            );
+        }
+        assert!(state.is_null(), "{model}: a state was handed out for NULL");
+        // SAFETY: fmi2FreeInstance(NULL) must be a no-op.
+        unsafe { (api.free_instance)(c) };
+        assert_still_works(model);
+    }
+}
