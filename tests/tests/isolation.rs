@@ -81,3 +81,44 @@ fn eight_instances_on_eight_threads_match_single_instance_runs() {
         }
     }
 }
+
+#[test]
+fn returned_strings_live_in_per_instance_buffers() {
+    // fmi2GetString's result must stay valid until the next call on the *same*
+    // instance, whatever other instances do in between.
+    let fmu = loaded("Robot");
+    let a = ready_with(
+        &fmu,
+        "a",
+        &[("obstacles", Value::String("0 50 10 50".into()))],
+    );
+    let b = ready_with(
+        &fmu,
+        "b",
+        &[("obstacles", Value::String("-5 -5 -5 90; 1 1 2 2".into()))],
+    );
+    let vr = [a.variable("obstacles").unwrap().value_reference];
+    let api = *a.api();
+    let mut pa: [FmiString; 1] = [std::ptr::null()];
+    let mut pb: [FmiString; 1] = [std::ptr::null()];
+    // SAFETY: one-element arrays; both components are live.
+    let (sa, sb) = unsafe {
+        let sa = (api.get_string)(a.component(), vr.as_ptr(), 1, pa.as_mut_ptr());
+        let sb = (api.get_string)(b.component(), vr.as_ptr(), 1, pb.as_mut_ptr());
+        (sa, sb)
+    };
+    assert_eq!(
+        (Status::from_raw(sa), Status::from_raw(sb)),
+        (Status::Ok, Status::Ok)
+    );
+    assert!(!pa[0].is_null() && !pb[0].is_null());
+    // SAFETY: both strings are still valid: no further call was made on either instance.
+    let (ta, tb) = unsafe {
+        (
+            std::ffi::CStr::from_ptr(pa[0]).to_str().unwrap().to_owned(),
+            std::ffi::CStr::from_ptr(pb[0]).to_str().unwrap().to_owned(),
+        )
+    };
+    assert_eq!(ta, "0 50 10 50");
+    assert_eq!(tb, "-5 -5 -5 90; 1 1 2 2");
+}
