@@ -19,7 +19,7 @@ use robot::controller::NAVIGATION_FCL;
 use robot::kinematics::{KinematicsParams, Pose};
 use robot::position::position_direction;
 use robot::robot::{ControllerSpec, RobotConfig, RobotState, Signals};
-use robot::scenario::{RobotSpec, Scenario};
+use robot::scenario::Scenario;
 use robot::sensors::SensorParams;
 use robot::sim::{RobotStats, Simulation};
 use std::path::{Path, PathBuf};
@@ -410,18 +410,22 @@ impl RobotModel {
             memory: memory_params(v, SIDE_HOLD, FRONT_HOLD, RELEASE)?,
             controller: ControllerSpec::Fuzzy { rules, origin },
         };
-        Ok(Scenario {
-            name: "Robot".into(),
-            dt: 0.05,
-            t_max: f64::INFINITY,
-            target: [v.real(TARGET_X), v.real(TARGET_Y)],
-            obstacles: segs,
-            robots: vec![RobotSpec {
-                name: "robot".into(),
-                start: Pose::new(v.real(X0), v.real(Y0), v.real(THETA0)),
-                config,
-            }],
-        })
+        // Start from the bundled single-robot scenario, so that fields the robot
+        // crate adds to its scenario types keep their defaults, then set all of ours.
+        let mut scenario = super::defaults::fig16();
+        scenario.name = "Robot".into();
+        scenario.t_max = f64::INFINITY;
+        scenario.target = [v.real(TARGET_X), v.real(TARGET_Y)];
+        scenario.obstacles = segs;
+        scenario.robots.truncate(1);
+        let spec = scenario
+            .robots
+            .first_mut()
+            .ok_or_else(|| ModelError::Error("fig16.toml has no robot".into()))?;
+        spec.name = "robot".into();
+        spec.start = Pose::new(v.real(X0), v.real(Y0), v.real(THETA0));
+        spec.config = config;
+        Ok(scenario)
     }
 
     fn write(&self, v: &mut Values) {
