@@ -31,6 +31,19 @@ fn all_six_fmus_bind_34_symbols_and_identify_as_fmi2() {
             cs.can_handle_variable_step && cs.can_get_and_set_state && cs.can_serialize_state,
             "{model}: capabilities {cs:?}"
         );
+        // The zip layout masters rely on.
+        let names = integration_tests::archive::extract(
+            &workspace::fmu_path(model),
+            &workspace::scratch_dir().join(format!("{model}-layout")),
+        )
+        .unwrap();
+        for part in [
+            "modelDescription.xml".to_owned(),
+            format!("binaries/linux64/{model}.so"),
+            "documentation/index.html".to_owned(),
+        ] {
+            assert!(names.contains(&part), "{model}.fmu lacks {part}: {names:?}");
+        }
         assert_eq!(fmu.library.version().as_deref(), Some("2.0"), "{model}");
         assert_eq!(
             fmu.library.types_platform().as_deref(),
