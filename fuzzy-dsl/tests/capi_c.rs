@@ -4,7 +4,8 @@
 //!
 //! `cargo test` builds the library with all its crate types, so the cdylib
 //! `libfuzzy_dsl.so` sits next to this test executable in `target/<profile>/deps/`
-//! and is always the one built from the same sources as the test.
+//! and is always the one built from the same sources as the test. The program
+//! is linked against that file by path, so the loader cannot pick another copy.
 
 use fuzzy_dsl::Engine;
 use std::path::{Path, PathBuf};
@@ -16,8 +17,8 @@ fn crate_dir() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The directory holding the cdylib built for this test run.
-fn cdylib_dir() -> PathBuf {
+/// The cdylib built for this test run.
+fn cdylib() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
     let deps = exe.parent().expect("deps dir").to_path_buf();
     let name = format!(
@@ -25,15 +26,15 @@ fn cdylib_dir() -> PathBuf {
         std::env::consts::DLL_PREFIX,
         std::env::consts::DLL_SUFFIX
     );
-    for dir in [deps.clone(), deps.parent().unwrap().to_path_buf()] {
-        if dir.join(&name).is_file() {
-            return dir;
-        }
-    }
-    panic!(
-        "no {name} in {} or its parent: the crate must build its cdylib for tests",
+    // Only `deps/`: `target/<profile>/` may hold an older copy uplifted by an
+    // earlier `cargo build`.
+    let lib = deps.join(&name);
+    assert!(
+        lib.is_file(),
+        "no {name} in {}: the crate must build its cdylib for tests",
         deps.display()
     );
+    lib
 }
 
 /// Compiles the C program once per test process; returns its path.
@@ -43,7 +44,7 @@ fn c_program() -> &'static Path {
         let out_dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("capi_c");
         std::fs::create_dir_all(&out_dir).unwrap();
         let exe = out_dir.join("capi_eval");
-        let lib_dir = cdylib_dir();
+        let lib = cdylib();
         let status = Command::new("gcc")
             .args([
                 "-std=c99",
@@ -59,10 +60,12 @@ fn c_program() -> &'static Path {
             .arg(crate_dir().join("tests/c/capi_eval.c"))
             .arg("-o")
             .arg(&exe)
-            .arg("-L")
-            .arg(&lib_dir)
-            .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
-            .args(["-lfuzzy_dsl", "-lm"])
+            // Linking the library by its path records that path in the program
+            // (the cdylib has no SONAME), so the loader takes exactly this file
+            // and no search path, LD_LIBRARY_PATH included, can substitute a
+            // stale copy.
+            .arg(&lib)
+            .arg("-lm")
             .status()
             .unwrap_or_else(|e| panic!("cannot run gcc ({e}); {SETUP_HINT}"));
         assert!(
@@ -78,25 +81,31 @@ fn rules() -> PathBuf {
 }
 
 /// A grid over both inputs, past both ends of RANGE, in an order that makes
-/// `window` (DEFAULT := NC) keep its value on some rows.
+/// `window` (DEFAULT := NC) keep its value on some rows. Written once per test
+/// process, so that one test never rewrites the file another one is reading.
 fn table() -> (PathBuf, Vec<[f64; 2]>) {
-    let mut rows = Vec::new();
-    for i in 0..=24 {
-        for j in 0..=12 {
-            rows.push([
-                -5.0 + 2.0 * i as f64,
-                -10.0 + 10.0 * j as f64 + 0.37 * i as f64,
-            ]);
-        }
-    }
-    let mut text = String::from("humidity temperature\n");
-    for r in &rows {
-        text.push_str(&format!("{:?} {:?}\n", r[1], r[0]));
-    }
-    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("capi_c/table.fld");
-    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-    std::fs::write(&path, text).unwrap();
-    (path, rows)
+    static TABLE: std::sync::OnceLock<(PathBuf, Vec<[f64; 2]>)> = std::sync::OnceLock::new();
+    TABLE
+        .get_or_init(|| {
+            let mut rows = Vec::new();
+            for i in 0..=24 {
+                for j in 0..=12 {
+                    rows.push([
+                        -5.0 + 2.0 * i as f64,
+                        -10.0 + 10.0 * j as f64 + 0.37 * i as f64,
+                    ]);
+                }
+            }
+            let mut text = String::from("humidity temperature\n");
+            for r in &rows {
+                text.push_str(&format!("{:?} {:?}\n", r[1], r[0]));
+            }
+            let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("capi_c/table.fld");
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(&path, text).unwrap();
+            (path, rows)
+        })
+        .clone()
 }
 
 /// What the Rust engine says for the same rows, in the same order.
