@@ -102,6 +102,104 @@ fn generate(rules: usize, fuzzylite: bool) -> String {
     s
 }
 
+/// Thread CPU time: on a shared machine the wall clock also counts other
+/// processes' turns; this counts only the time the benchmark thread ran.
+mod cpu {
+    use criterion::measurement::{Measurement, ValueFormatter};
+    use criterion::Throughput;
+
+    #[repr(C)]
+    struct Timespec {
+        sec: i64,
+        nsec: i64,
+    }
+
+    extern "C" {
+        fn clock_gettime(clock: i32, out: *mut Timespec) -> i32;
+    }
+
+    /// `CLOCK_THREAD_CPUTIME_ID` on Linux.
+    const THREAD_CPUTIME: i32 = 3;
+
+    fn now_ns() -> f64 {
+        let mut t = Timespec { sec: 0, nsec: 0 };
+        // SAFETY: `t` is a valid, writable timespec with the C layout; the clock id is a
+        // Linux constant and the call writes nothing else.
+        let rc = unsafe { clock_gettime(THREAD_CPUTIME, &mut t) };
+        assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
+        t.sec as f64 * 1e9 + t.nsec as f64
+    }
+
+    /// CPU time of the measuring thread, in nanoseconds.
+    pub struct CpuTime;
+
+    impl Measurement for CpuTime {
+        type Intermediate = f64;
+        type Value = f64;
+        fn start(&self) -> f64 {
+            now_ns()
+        }
+        fn end(&self, start: f64) -> f64 {
+            now_ns() - start
+        }
+        fn add(&self, a: &f64, b: &f64) -> f64 {
+            a + b
+        }
+        fn zero(&self) -> f64 {
+            0.0
+        }
+        fn to_f64(&self, v: &f64) -> f64 {
+            *v
+        }
+        fn formatter(&self) -> &dyn ValueFormatter {
+            &Format
+        }
+    }
+
+    struct Format;
+
+    impl ValueFormatter for Format {
+        fn scale_values(&self, typical: f64, values: &mut [f64]) -> &'static str {
+            let (div, unit) = if typical < 1e3 {
+                (1.0, "ns")
+            } else if typical < 1e6 {
+                (1e3, "µs")
+            } else if typical < 1e9 {
+                (1e6, "ms")
+            } else {
+                (1e9, "s")
+            };
+            values.iter_mut().for_each(|v| *v /= div);
+            match unit {
+                "ns" => "ns (cpu)",
+                "µs" => "µs (cpu)",
+                "ms" => "ms (cpu)",
+                _ => "s (cpu)",
+            }
+        }
+
+        fn scale_throughputs(
+            &self,
+            _typical: f64,
+            t: &Throughput,
+            values: &mut [f64],
+        ) -> &'static str {
+            let per_iter = match *t {
+                Throughput::Bytes(b) | Throughput::BytesDecimal(b) => b as f64,
+                Throughput::Elements(e) => e as f64,
+            };
+            values
+                .iter_mut()
+                .for_each(|v| *v = per_iter * 1e9 / *v / (1024.0 * 1024.0));
+            "MiB/s (cpu)"
+        }
+
+        fn scale_for_machines(&self, _values: &mut [f64]) -> &'static str {
+            "ns"
+        }
+    }
+}
+
 fn bench(c: &mut Criterion) {
     for (name, fuzzylite) in [("iec", false), ("fuzzylite", true)] {
         let src = generate(10_000, fuzzylite);
@@ -120,5 +218,26 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+/// The same parse, timed by thread CPU time (the figure to quote on a busy machine).
+fn bench_cpu(c: &mut Criterion<cpu::CpuTime>) {
+    let src = generate(10_000, false);
+    assert!(
+        fuzzy_dsl::parse::parse(&src).is_ok(),
+        "the generated file parses"
+    );
+    let mut g = c.benchmark_group("parse_10000_rules_iec_cpu_time");
+    g.throughput(Throughput::Bytes(src.len() as u64));
+    g.sample_size(20);
+    g.bench_function("parse", |b| {
+        b.iter_with_large_drop(|| fuzzy_dsl::parse::parse(black_box(&src)))
+    });
+    g.finish();
+}
+
 criterion_group!(benches, bench);
-criterion_main!(benches);
+criterion_group! {
+    name = cpu_benches;
+    config = Criterion::default().with_measurement(cpu::CpuTime);
+    targets = bench_cpu
+}
+criterion_main!(benches, cpu_benches);

@@ -39,25 +39,13 @@ fn parse_with(src: &str, statementwise: bool) -> Result<FclFile, Vec<Diagnostic>
     let mut diags: Vec<Diagnostic> = trivia.unclosed.iter().cloned().collect();
     let mut asm = Assembler::new(src);
 
-    let whole = if trivia.unclosed.is_none() && !statementwise {
-        Some(FclParser::parse(Rule::file, src))
-    } else {
-        None
-    };
     let mut fast_error = None;
-    match whole {
-        Some(Ok(mut pairs)) => {
-            let mut lower = Lower::new(0);
-            if let Some(p) = pairs.next() {
-                lower.walk(p, &mut asm);
-            }
-            diags.append(&mut lower.diags);
+    if trivia.unclosed.is_none() && !statementwise {
+        if !chunked(src, &trivia, &mut asm, &mut diags) {
+            fast_error = FclParser::parse(Rule::file, src).err();
         }
-        Some(Err(e)) => {
-            fast_error = Some(e);
-            recover(src, &trivia, &mut asm, &mut diags);
-        }
-        None => recover(src, &trivia, &mut asm, &mut diags),
+    } else {
+        recover(src, &trivia, &mut asm, &mut diags, 0, src.len());
     }
 
     let eof = trivia.token_end_before(src, src.len());
@@ -110,10 +98,86 @@ fn within(inner: Span, outer: Span) -> bool {
     outer.start <= inner.start && inner.end <= outer.end
 }
 
-/// The statement-wise pass: parse, lower and assemble one statement at a time.
-fn recover(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diagnostic>) {
-    let mut pos = trivia.skip(src, 0);
+/// Bytes of source per pest call in the fast pass: small enough that the token
+/// queue stays in cache while it is lowered, large enough to amortise the call.
+const CHUNK: usize = 16 * 1024;
+
+/// The fast pass: parse runs of statements, chunk by chunk, and lower them as they
+/// come. A chunk that does not parse (or holds a misplaced declaration, probably a
+/// misspelt keyword) goes through the statement-wise pass instead. Returns whether
+/// every chunk parsed.
+fn chunked(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diagnostic>) -> bool {
+    // An OPTION body may hold anything, so such files are read in one piece.
+    let whole = src
+        .as_bytes()
+        .windows(6)
+        .any(|w| w.eq_ignore_ascii_case(b"OPTION"));
+    let mut all_ok = true;
+    let mut pos = 0;
     while pos < src.len() {
+        let end = if whole {
+            src.len()
+        } else {
+            chunk_end(src, trivia, pos)
+        };
+        match FclParser::parse(Rule::statements, &src[pos..end]) {
+            Ok(mut pairs) => {
+                let mut lower = Lower::new(pos);
+                let stmts = pairs.next().map(|p| p.into_inner());
+                let mut resumed = None;
+                for st in stmts.into_iter().flatten() {
+                    let is_decl = st
+                        .clone()
+                        .into_inner()
+                        .next()
+                        .is_some_and(|c| c.as_rule() == Rule::var_decl);
+                    if is_decl && !asm.in_var_section() {
+                        all_ok = false;
+                        let at = pos + st.as_span().start();
+                        diags.append(&mut lower.diags);
+                        resumed = Some(recover(src, trivia, asm, diags, at, end));
+                        break;
+                    }
+                    lower.walk(st, asm);
+                }
+                diags.append(&mut lower.diags);
+                pos = resumed.map_or(end, |r| r.max(end));
+            }
+            Err(_) => {
+                all_ok = false;
+                pos = recover(src, trivia, asm, diags, pos, end).max(end);
+            }
+        }
+    }
+    all_ok
+}
+
+/// Where the chunk starting at `pos` ends: at the first line after `pos + CHUNK`
+/// that starts a statement (or the end of the file).
+fn chunk_end(src: &str, trivia: &Trivia, pos: usize) -> usize {
+    let mut at = (pos + CHUNK).min(src.len());
+    while !src.is_char_boundary(at) {
+        at += 1;
+    }
+    let line_end = src[at..].find('\n').map_or(src.len(), |i| at + i);
+    if line_end >= src.len() {
+        return src.len();
+    }
+    resync(src, trivia, line_end, false)
+}
+
+/// The statement-wise pass over `from..to`: parse, lower and assemble one
+/// statement at a time; returns where it stopped (at or after `to`).
+fn recover(
+    src: &str,
+    trivia: &Trivia,
+    asm: &mut Assembler,
+    diags: &mut Vec<Diagnostic>,
+    from: usize,
+    to: usize,
+) -> usize {
+    let mut pos = trivia.skip(src, from);
+    while pos < to {
         // A word that is no keyword where only keywords may stand: a misspelling.
         if !asm.in_var_section() {
             if let Some(tok) = unknown_word(src, pos) {
@@ -154,6 +218,7 @@ fn recover(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diag
         }
         pos = trivia.skip(src, pos);
     }
+    pos
 }
 
 /// The position just after the character at `pos`.
@@ -411,6 +476,72 @@ mod tests {
                 _ => panic!("{name}: {whole:?} vs {stepwise:?}"),
             }
         }
+    }
+
+    /// A file several chunks long, with comments, multi-line rules and blocks that
+    /// straddle chunk boundaries.
+    fn big_file(rules: usize, broken: &[usize]) -> String {
+        let mut s = String::from(
+            "FUNCTION_BLOCK big\nVAR_INPUT x : REAL; z : REAL; END_VAR\nVAR_OUTPUT y : REAL; END_VAR\n\
+             FUZZIFY x TERM lo := (0, 1) (1, 0); TERM hi := (0, 0) (1, 1); END_FUZZIFY\n\
+             FUZZIFY z TERM lo := TRIAN 0 0 1; TERM hi := TRIAN 0 1 1; END_FUZZIFY\n\
+             DEFUZZIFY y TERM lo := 0; TERM hi := 1; METHOD : COGS; END_DEFUZZIFY\n",
+        );
+        for b in 0..3 {
+            s.push_str(&format!("RULEBLOCK b{b}\n  AND : MIN;\n"));
+            for i in 1..=rules {
+                if i % 7 == 0 {
+                    s.push_str("  (* a comment\n     over lines\n     RULE 0 : IF x IS lo THEN y IS hi; *)\n");
+                }
+                if broken.contains(&(b * rules + i)) {
+                    s.push_str(&format!("  RULE {i} : IF x IS lo AND THEN y IS hi;\n"));
+                } else if i % 5 == 0 {
+                    s.push_str(&format!(
+                        "  RULE {i} : IF x IS lo\n      AND NOT (z IS hi OR x IS hi)\n      THEN y IS hi WITH 0.5;\n"
+                    ));
+                } else {
+                    s.push_str(&format!(
+                        "  RULE {i} : if x is hi or z is lo then y is lo // fuzzylite style\n"
+                    ));
+                }
+            }
+            s.push_str("END_RULEBLOCK\n");
+        }
+        s.push_str("END_FUNCTION_BLOCK\n");
+        s
+    }
+
+    #[test]
+    fn chunks_build_the_same_model_as_statements() {
+        let src = big_file(800, &[]);
+        assert!(src.len() > 6 * CHUNK, "{} bytes", src.len());
+        let a = parse_with(&src, false).expect("valid");
+        let b = parse_with(&src, true).expect("valid");
+        assert_eq!(
+            serde_json::to_string(&a).expect("json"),
+            serde_json::to_string(&b).expect("json")
+        );
+        assert_eq!(
+            a.blocks[0]
+                .rule_blocks
+                .iter()
+                .map(|r| r.rules.len())
+                .sum::<usize>(),
+            2400
+        );
+        assert_eq!(a.comments.len(), 3 * (800 / 7) + 3 * (800 - 800 / 5));
+
+        let broken = [3, 700, 1300, 2399];
+        let src = big_file(800, &broken);
+        let a = parse_with(&src, false).expect_err("broken");
+        let b = parse_with(&src, true).expect_err("broken");
+        assert_eq!(a, b);
+        assert_eq!(a.len(), broken.len(), "{a:#?}");
+        assert!(
+            a.iter()
+                .all(|d| d.message == "expected a variable name after AND, found THEN"),
+            "{a:#?}"
+        );
     }
 
     #[test]
