@@ -107,6 +107,10 @@ pub struct Instance {
     pub logger: Logger,
     strings: Vec<CString>,
     log: Log,
+    /// Real inputs, checked for NaN/inf before every step.
+    real_inputs: Vec<Vr>,
+    /// Real inputs and parameters, checked at fmi2ExitInitializationMode.
+    real_settable: Vec<Vr>,
 }
 
 impl Instance {
@@ -115,6 +119,15 @@ impl Instance {
         let model = crate::registry::create(&info, &ctx)?;
         let values = Values::from_start(&info);
         let guid = info.guid();
+        let reals = |cs: &[Causality]| -> Vec<Vr> {
+            info.variables
+                .iter()
+                .filter(|v| v.ty == VarType::Real && cs.contains(&v.causality))
+                .map(|v| v.vr)
+                .collect()
+        };
+        let real_inputs = reals(&[Causality::Input]);
+        let real_settable = reals(&[Causality::Input, Causality::Parameter]);
         Ok(Instance {
             magic: MAGIC,
             name: name.to_string(),
@@ -132,6 +145,8 @@ impl Instance {
             logger,
             strings: Vec::new(),
             log: Log::default(),
+            real_inputs,
+            real_settable,
         })
     }
 
@@ -291,10 +306,14 @@ impl Instance {
     }
 
     fn non_finite(&self, causalities: &[Causality]) -> Option<String> {
-        self.info
-            .variables
-            .iter()
-            .filter(|v| v.ty == VarType::Real && causalities.contains(&v.causality))
+        let list = if causalities == [Causality::Input] {
+            &self.real_inputs
+        } else {
+            &self.real_settable
+        };
+        list.iter()
+            .filter_map(|&vr| self.info.variable(vr))
+            .filter(|v| causalities.contains(&v.causality))
             .find_map(|v| {
                 let x = self.values.real(v.vr);
                 (!x.is_finite()).then(|| format!("{} {} is {x}", v.causality.xml_name(), v.name))
