@@ -29,6 +29,9 @@ pub struct Metrics {
     pub robots: Vec<RobotMetrics>,
     /// RMS formation error, cm (null for a single robot).
     pub formation_rms_cm: Option<f64>,
+    /// Formation details; present only for a run with followers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub formation: Option<crate::formation::FormationMetrics>,
 }
 
 /// Metrics of one robot.
@@ -69,6 +72,7 @@ mod tests {
                 final_pose: [1.0, 2.0, 3.0],
             }],
             formation_rms_cm: None,
+            formation: None,
         };
         let v: serde_json::Value = serde_json::to_value(&m).unwrap();
         let keys: Vec<&str> = v.as_object().unwrap().keys().map(|s| s.as_str()).collect();

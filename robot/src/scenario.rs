@@ -31,6 +31,11 @@
 //! floor = 20.0                   # cm: a remembered reading shows no closer
 //! ```
 //!
+//! A follower of a leader-follower formation is a `[[robots]]` entry with
+//! `follow = "leader"` and `offset = [50.0, 150.0]` (distance in cm, bearing in
+//! degrees from the followed robot's heading); its other keys are described in
+//! [`crate::formation::spec`].
+//!
 //! Unknown keys, wrong types and bad values are errors that name the key and its
 //! line: `fig15.toml:4:7: key `dt`: must be > 0, got -1`.
 
@@ -71,6 +76,8 @@ pub struct RobotSpec {
     pub start: Pose,
     /// Effective parameters: defaults, then `[params]`, then `[robots.params]`.
     pub config: RobotConfig,
+    /// The formation role of a follower (`follow = …`), see [`crate::formation::spec`].
+    pub follower: Option<crate::formation::FollowerSpec>,
 }
 
 /// A scenario error with the file, line, column and key it is about.
@@ -124,6 +131,16 @@ struct RawRobot {
     start: Spanned<[f64; 3]>,
     #[serde(default)]
     params: Option<RawParams>,
+    #[serde(default)]
+    follow: Option<Spanned<String>>,
+    #[serde(default)]
+    offset: Option<Spanned<[f64; 2]>>,
+    #[serde(default)]
+    link: Option<Spanned<crate::formation::spec::RawLink>>,
+    #[serde(default)]
+    switching: Option<Spanned<crate::formation::spec::RawSwitching>>,
+    #[serde(default)]
+    formation_rules: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -384,12 +401,37 @@ impl Source<'_> {
             if let Some(p) = &r.params {
                 self.apply(p, &mut config)?;
             }
+            let follow = crate::formation::spec::RawFollow {
+                follow: r.follow.as_ref(),
+                offset: r.offset.as_ref(),
+                link: r.link.as_ref(),
+                switching: r.switching.as_ref(),
+                formation_rules: r.formation_rules.as_ref(),
+            };
+            let err = |span: Range<usize>, msg: String| self.error_at(span, msg);
+            let follower = crate::formation::spec::follower_spec(
+                follow,
+                config.sensors.range,
+                self.base,
+                &err,
+            )?;
             robots.push(RobotSpec {
                 name: rname,
                 start: Pose::from_degrees(s[0], s[1], s[2]),
                 config,
+                follower,
             });
         }
+        let chains: Vec<crate::formation::spec::ChainEntry> = raw
+            .robots
+            .get_ref()
+            .iter()
+            .map(|r| {
+                let f = r.follow.as_ref().map(|f| (f.get_ref().clone(), f.span()));
+                (r.name.get_ref().clone(), f)
+            })
+            .collect();
+        crate::formation::spec::check_chains(&chains, &|span, msg| self.error_at(span, msg))?;
         Ok(Scenario {
             name,
             dt,

@@ -10,7 +10,9 @@
 //!   counted as events: a contact that lasts several steps counts once. The model
 //!   has no contact forces: a colliding robot is not stopped;
 //! * **path length**: the sum of the step chords;
-//! * **arrival**: the first time the centre is within [`ARRIVAL_RADIUS`] of the target.
+//! * **arrival**: the first time the centre is within [`ARRIVAL_RADIUS`] of the target
+//!   (a follower: of its slot, once the leader has stopped; see
+//!   [`crate::formation::run`], which also chooses each follower's controller).
 //!
 //! The run ends when every robot has arrived, or at `t_max`.
 
@@ -125,6 +127,8 @@ pub struct SimRobot {
     pub signals: Signals,
     /// The recorded trace (when recording).
     pub trace: Option<Trace>,
+    /// The formation role of a follower (see [`crate::formation::run`]).
+    pub follower: Option<crate::formation::Follower>,
 }
 
 /// A running simulation.
@@ -145,6 +149,7 @@ pub struct Simulation {
     /// The robots.
     pub robots: Vec<SimRobot>,
     discs: Vec<Disc>,
+    packets: Vec<crate::formation::Broadcast>,
 }
 
 impl Simulation {
@@ -177,8 +182,10 @@ impl Simulation {
                 target: scenario.target,
                 stats: RobotStats::default(),
                 trace,
+                follower: None,
             });
         }
+        crate::formation::run::attach(scenario, &mut robots)?;
         let mut sim = Simulation {
             name: scenario.name.clone(),
             map: ObstacleMap::new(scenario.obstacles.clone()),
@@ -187,6 +194,7 @@ impl Simulation {
             t: 0.0,
             steps: 0,
             discs: Vec::with_capacity(robots.len()),
+            packets: Vec::with_capacity(robots.len()),
             robots,
         };
         sim.update_stats();
@@ -208,7 +216,11 @@ impl Simulation {
         self.discs.clear();
         self.discs
             .extend(self.robots.iter().map(|r| r.robot.body(&r.state)));
+        crate::formation::run::broadcasts(self.t, self.steps, &self.robots, &mut self.packets);
         for (i, r) in self.robots.iter_mut().enumerate() {
+            if let Some(f) = &mut r.follower {
+                r.target = f.receive(self.t, self.packets[f.followed()], &r.state.pose);
+            }
             let others: &[Disc] = if self.discs.len() > 1 {
                 // Every disc but this robot's own: swap it to the end temporarily.
                 let last = self.discs.len() - 1;
@@ -224,6 +236,7 @@ impl Simulation {
                 let last = self.discs.len() - 1;
                 self.discs.swap(i, last);
             }
+            let (vl, vr) = crate::formation::run::select(r, vl, vr, self.dt);
             if let Some(trace) = &mut r.trace {
                 trace.push(self.t, &r.state.pose, &r.signals);
             }
@@ -264,13 +277,14 @@ impl Simulation {
             }
             s.in_contact = touching_wall || touching_robot;
             s.min_clearance = s.min_clearance.min(wall).min(other);
-            if s.arrived_at.is_none() {
+            if s.arrived_at.is_none() && r.follower.is_none() {
                 let d = (p - nalgebra::Point2::new(r.target[0], r.target[1])).norm();
                 if d <= ARRIVAL_RADIUS {
                     s.arrived_at = Some(self.t);
                 }
             }
         }
+        crate::formation::run::observe(self.t, &mut self.robots);
     }
 
     /// Runs to the end and returns the metrics.
@@ -310,12 +324,14 @@ impl Simulation {
         } else {
             self.t
         };
+        let formation = crate::formation::run::metrics(&self.robots);
         Metrics {
             name: self.name.clone(),
             reached: robots.iter().all(|r| r.reached),
             time_s,
             robots,
-            formation_rms_cm: None,
+            formation_rms_cm: formation.as_ref().and_then(|f| f.rms_cm),
+            formation,
         }
     }
 }

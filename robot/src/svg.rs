@@ -54,7 +54,7 @@ impl Figure {
             })
             .collect();
         let mut targets: Vec<[f64; 2]> = Vec::new();
-        for r in &sim.robots {
+        for r in sim.robots.iter().filter(|r| r.follower.is_none()) {
             if !targets.contains(&r.target) {
                 targets.push(r.target);
             }

@@ -58,6 +58,7 @@ pub struct Follower {
     c1: FormationController,
     slot: Option<Slot>,
     input: C1Input,
+
     /// Statistics of the run so far.
     pub stats: FollowerStats,
 }
@@ -88,6 +89,7 @@ impl Follower {
             c1,
             slot: None,
             input: C1Input::default(),
+
             stats: FollowerStats::default(),
         })
     }
@@ -127,6 +129,11 @@ impl Follower {
         &self.input
     }
 
+    /// Whether the followed robot reports (in its newest packet) that it is avoiding.
+    pub fn followed_avoiding(&self) -> bool {
+        self.link.newest().is_some_and(|p| p.avoiding)
+    }
+
     /// Sends the followed robot's `packet` over the link, takes delivery of what
     /// has arrived by `t`, and returns the target for C2: the estimated slot, or
     /// the follower's own position while nothing has been received.
@@ -155,26 +162,16 @@ impl Follower {
         dt: f64,
     ) -> (f64, f64) {
         let own_min = readings.iter().copied().fold(f64::INFINITY, f64::min);
-        let followed_avoiding = self.link.newest().is_some_and(|p| p.avoiding);
-        let mode = self.switch.update(own_min, followed_avoiding, dt);
-        match (&self.slot, mode) {
-            (Some(slot), Mode::Formation) => {
-                self.input = slot.c1_input(pose);
-                self.c1.command(&self.input)
-            }
+        let followed_avoiding = self.followed_avoiding();
+        let input = self.slot.map(|s| s.c1_input(pose));
+        let ahead = input.is_none_or(|i| self.switch.slot_ahead(i.distance, i.angle));
+        let mode = self.switch.update(own_min, followed_avoiding, ahead, dt);
+        self.input = input.unwrap_or_default();
+        match (input, mode) {
+            (Some(i), Mode::Formation) => self.c1.command(&i),
             // No reference yet: hold still rather than guess.
-            (None, Mode::Formation) => {
-                self.input = C1Input::default();
-                (0.0, 0.0)
-            }
-            (Some(slot), Mode::Avoidance) => {
-                self.input = slot.c1_input(pose);
-                c2
-            }
-            (None, Mode::Avoidance) => {
-                self.input = C1Input::default();
-                c2
-            }
+            (None, Mode::Formation) => (0.0, 0.0),
+            (_, Mode::Avoidance) => c2,
         }
     }
 }

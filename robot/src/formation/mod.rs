@@ -1,7 +1,7 @@
 //! Leader-follower formations (section 4.3 of the paper).
 //!
 //! A follower keeps a slot fixed in the frame of the robot it follows
-//! ([`reference`], equation (5)). It is driven by one of two controllers: C1, the
+//! ([`reference`](mod@reference), equation (5)). It is driven by one of two controllers: C1, the
 //! formation controller of `rules/formation.fcl`, or C2, the navigation controller
 //! steering toward the slot while avoiding obstacles. [`switching`] picks one each
 //! step, with hysteresis. The followed robot's state reaches the follower over a
@@ -12,6 +12,8 @@ pub mod follower;
 pub mod link;
 pub mod reference;
 pub mod rng;
+pub mod run;
+pub mod spec;
 pub mod stats;
 pub mod switching;
 

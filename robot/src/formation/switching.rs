@@ -11,8 +11,16 @@
 //!   robot it follows reports that it is avoiding.
 //! * **C2 → C1** only after the situation has been *clear* for
 //!   [`SwitchConfig::hold_s`] without interruption. Clear means every own ray
-//!   reads at least [`SwitchConfig::exit_cm`] and the followed robot is not
-//!   avoiding.
+//!   reads at least [`SwitchConfig::exit_cm`], the followed robot is not
+//!   avoiding, and the slot lies ahead: within [`SwitchConfig::exit_angle_deg`]
+//!   of the follower's heading, or closer than [`SwitchConfig::exit_near_cm`].
+//!
+//! The last condition is this model's addition. C1 has no obstacle rules, and the
+//! three rays are blind beside the body; a follower handed back to C1 with its slot
+//! far to the side would swing round toward it and could sweep its flank into the
+//! wall it has just passed. In C2 the navigation controller turns the follower
+//! toward the slot anyway, so the condition soon holds, and the turn happens under
+//! the controller that watches the rays.
 //!
 //! The hysteresis is two-fold: a distance band (`exit_cm ≥ enter_cm`) and a dwell
 //! time, so a ray flickering at the edge of its range, or a leader whose
@@ -43,16 +51,24 @@ pub struct SwitchConfig {
     pub exit_cm: f64,
     /// How long the clear condition must hold before returning to C1 (s).
     pub hold_s: f64,
+    /// C2 counts as clear only while the slot is within this angle of the
+    /// heading (degrees)…
+    pub exit_angle_deg: f64,
+    /// …or closer than this (cm).
+    pub exit_near_cm: f64,
 }
 
 impl SwitchConfig {
     /// Defaults for rays of `range_cm`: enter on anything seen within 90 % of the
-    /// range, leave once every ray is saturated (reads the full range) for 1 s.
+    /// range; leave once every ray is saturated (reads the full range) and the slot
+    /// is within 45° or 15 cm, for 1 s.
     pub fn for_range(range_cm: f64) -> SwitchConfig {
         SwitchConfig {
             enter_cm: 0.9 * range_cm,
             exit_cm: range_cm,
             hold_s: 1.0,
+            exit_angle_deg: 45.0,
+            exit_near_cm: 15.0,
         }
     }
 
@@ -69,6 +85,18 @@ impl SwitchConfig {
         }
         if !(self.hold_s.is_finite() && self.hold_s >= 0.0) {
             return Err(format!("hold_s must be >= 0, got {}", self.hold_s));
+        }
+        if !(self.exit_angle_deg >= 0.0 && self.exit_angle_deg <= 180.0) {
+            return Err(format!(
+                "exit_angle_deg must be in [0, 180], got {}",
+                self.exit_angle_deg
+            ));
+        }
+        if !(self.exit_near_cm >= 0.0 && self.exit_near_cm.is_finite()) {
+            return Err(format!(
+                "exit_near_cm must be >= 0, got {}",
+                self.exit_near_cm
+            ));
         }
         Ok(())
     }
@@ -107,11 +135,24 @@ impl Switch {
         self.clear_for_s
     }
 
+    /// Whether a slot at `distance_cm` and `angle_deg` (follower heading minus the
+    /// slot's bearing) counts as ahead for leaving C2.
+    pub fn slot_ahead(&self, distance_cm: f64, angle_deg: f64) -> bool {
+        distance_cm < self.config.exit_near_cm || angle_deg.abs() <= self.config.exit_angle_deg
+    }
+
     /// Advances by one step of `dt` seconds and returns the controller to use now.
     ///
     /// `own_min_cm` is the smallest reading of the follower's own rays;
-    /// `followed_avoiding` tells whether the followed robot reports avoidance.
-    pub fn update(&mut self, own_min_cm: f64, followed_avoiding: bool, dt: f64) -> Mode {
+    /// `followed_avoiding` tells whether the followed robot reports avoidance;
+    /// `slot_ahead` is [`Switch::slot_ahead`] for the current slot.
+    pub fn update(
+        &mut self,
+        own_min_cm: f64,
+        followed_avoiding: bool,
+        slot_ahead: bool,
+        dt: f64,
+    ) -> Mode {
         match self.mode {
             Mode::Formation => {
                 if own_min_cm < self.config.enter_cm || followed_avoiding {
@@ -120,7 +161,7 @@ impl Switch {
                 }
             }
             Mode::Avoidance => {
-                let clear = own_min_cm >= self.config.exit_cm && !followed_avoiding;
+                let clear = own_min_cm >= self.config.exit_cm && !followed_avoiding && slot_ahead;
                 if clear {
                     self.clear_for_s += dt;
                     if self.clear_for_s >= self.config.hold_s - 1e-9 {
@@ -147,6 +188,8 @@ mod tests {
             enter_cm: 27.0,
             exit_cm: 30.0,
             hold_s: 1.0,
+            exit_angle_deg: 45.0,
+            exit_near_cm: 15.0,
         }
     }
 
@@ -161,56 +204,56 @@ mod tests {
     #[test]
     fn own_obstacle_enters_c2_at_once() {
         let mut s = Switch::new(cfg());
-        assert_eq!(s.update(30.0, false, DT), Mode::Formation);
+        assert_eq!(s.update(30.0, false, true, DT), Mode::Formation);
         assert_eq!(
-            s.update(27.5, false, DT),
+            s.update(27.5, false, true, DT),
             Mode::Formation,
             "inside the band"
         );
-        assert_eq!(s.update(26.9, false, DT), Mode::Avoidance);
+        assert_eq!(s.update(26.9, false, true, DT), Mode::Avoidance);
     }
 
     #[test]
     fn leader_avoidance_enters_c2_at_once() {
         let mut s = Switch::new(cfg());
-        assert_eq!(s.update(30.0, true, DT), Mode::Avoidance);
+        assert_eq!(s.update(30.0, true, true, DT), Mode::Avoidance);
     }
 
     #[test]
     fn returns_to_c1_only_after_the_hold_time() {
         let mut s = Switch::new(cfg());
-        s.update(10.0, false, DT);
+        s.update(10.0, false, true, DT);
         // 19 clear steps = 0.95 s: still C2; the 20th makes 1.0 s.
         for _ in 0..19 {
-            assert_eq!(s.update(30.0, false, DT), Mode::Avoidance);
+            assert_eq!(s.update(30.0, false, true, DT), Mode::Avoidance);
         }
-        assert_eq!(s.update(30.0, false, DT), Mode::Formation);
+        assert_eq!(s.update(30.0, false, true, DT), Mode::Formation);
     }
 
     #[test]
     fn band_keeps_c2_while_a_ray_still_sees_something() {
         let mut s = Switch::new(cfg());
-        s.update(10.0, false, DT);
+        s.update(10.0, false, true, DT);
         // 28 cm is above enter but below exit: not clear, for any length of time.
         for _ in 0..200 {
-            assert_eq!(s.update(28.0, false, DT), Mode::Avoidance);
+            assert_eq!(s.update(28.0, false, true, DT), Mode::Avoidance);
         }
     }
 
     #[test]
     fn any_interruption_restarts_the_hold() {
         let mut s = Switch::new(cfg());
-        s.update(10.0, false, DT);
+        s.update(10.0, false, true, DT);
         for _ in 0..15 {
-            s.update(30.0, false, DT);
+            s.update(30.0, false, true, DT);
         }
         // One step with the leader still avoiding resets the dwell.
-        assert_eq!(s.update(30.0, true, DT), Mode::Avoidance);
+        assert_eq!(s.update(30.0, true, true, DT), Mode::Avoidance);
         assert_eq!(s.clear_for_s(), 0.0);
         for _ in 0..19 {
-            assert_eq!(s.update(30.0, false, DT), Mode::Avoidance);
+            assert_eq!(s.update(30.0, false, true, DT), Mode::Avoidance);
         }
-        assert_eq!(s.update(30.0, false, DT), Mode::Formation);
+        assert_eq!(s.update(30.0, false, true, DT), Mode::Formation);
     }
 
     #[test]
@@ -223,7 +266,7 @@ mod tests {
         let mut last = s.mode();
         for k in 0..400 {
             let reading = if k % 2 == 0 { 26.0 } else { 30.0 };
-            let m = s.update(reading, false, DT);
+            let m = s.update(reading, false, true, DT);
             if m != last {
                 switches += 1;
                 last = m;
@@ -235,7 +278,7 @@ mod tests {
         let mut switches = 0;
         let mut last = s.mode();
         for k in 0..400 {
-            let m = s.update(30.0, (k / 10) % 2 == 0, DT);
+            let m = s.update(30.0, (k / 10) % 2 == 0, true, DT);
             if m != last {
                 switches += 1;
                 last = m;
@@ -250,8 +293,31 @@ mod tests {
             hold_s: 0.0,
             ..cfg()
         });
-        assert_eq!(s.update(5.0, false, DT), Mode::Avoidance);
-        assert_eq!(s.update(30.0, false, DT), Mode::Formation);
+        assert_eq!(s.update(5.0, false, true, DT), Mode::Avoidance);
+        assert_eq!(s.update(30.0, false, true, DT), Mode::Formation);
+    }
+
+    #[test]
+    fn stays_in_c2_while_the_slot_is_off_to_the_side() {
+        let mut s = Switch::new(cfg());
+        s.update(10.0, false, true, DT);
+        assert!(!s.slot_ahead(40.0, 90.0));
+        assert!(s.slot_ahead(40.0, -45.0));
+        assert!(
+            s.slot_ahead(10.0, 180.0),
+            "a near slot counts whatever its angle"
+        );
+        for _ in 0..100 {
+            let ahead = s.slot_ahead(40.0, 90.0);
+            assert_eq!(s.update(30.0, false, ahead, DT), Mode::Avoidance);
+        }
+        // Turned toward it: the hold starts now.
+        for _ in 0..19 {
+            assert_eq!(s.update(30.0, false, true, DT), Mode::Avoidance);
+        }
+        assert_eq!(s.update(30.0, false, true, DT), Mode::Formation);
+        // Once in C1, a slot swinging to the side does not switch by itself.
+        assert_eq!(s.update(30.0, false, false, DT), Mode::Formation);
     }
 
     #[test]
