@@ -6,6 +6,7 @@ use super::function::{Program, Slot, MAX_DEPTH};
 use super::membership::{restrict, Mf, Shape};
 use super::pl::{snorm_keeps_pl, Pt};
 use super::quadrature::gauss_legendre;
+use super::sweep::Grid;
 use super::EngineError;
 use crate::model::{
     Activation, Antecedent, DefuzzMethod, FunctionBlock, Hedge, Membership, SNorm, TNorm, VarKind,
@@ -79,6 +80,8 @@ pub(crate) struct OutVar {
     pub all_pl: bool,
     /// Some when every term is a singleton.
     pub singles: Option<Singles>,
+    /// Knot-union tables for the MAX sweep (when every term is PL).
+    pub grid: Option<Grid>,
     /// Fired conclusions of the current evaluation (capacity reserved).
     pub acts: Vec<Act>,
     /// Per term: aggregated activation degree, read by chained antecedents.
@@ -307,6 +310,10 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
             }
         }
         let singles = all_single.then(|| singles_of(&terms));
+        let grid = if all_pl { Grid::build(&pl) } else { None };
+        if let Some(g) = &grid {
+            cap_pl = cap_pl.max(g.cap);
+        }
         // Scratch sizing: V = points of all activated terms, n = activations.
         let n_acts = concl_count[k].max(1);
         max_acts = max_acts.max(n_acts);
@@ -343,6 +350,7 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
             pl,
             all_pl,
             singles,
+            grid,
             acts: Vec::with_capacity(n_acts),
             deg,
         });

@@ -7,6 +7,7 @@ use super::membership::{knots_right, Vars};
 use super::norms::{snorm, tnorm};
 use super::pl::{self, snorm_keeps_pl, Pt};
 use super::quadrature::{Generic, Quad};
+use super::sweep::{self, Piece};
 use super::{sampled, weighted};
 use crate::model::{Activation, SNorm, TNorm};
 
@@ -24,6 +25,8 @@ pub(crate) struct Scratch {
     pub merged: Vec<Act>,
     /// Merged degrees per (activation operator, term).
     pub deg_by: Vec<f64>,
+    pub pieces: Vec<Piece>,
+    pub ts: Vec<f64>,
 }
 
 impl Scratch {
@@ -39,6 +42,8 @@ impl Scratch {
             disc: Vec::with_capacity(brk),
             merged: Vec::with_capacity(N_ACT * terms),
             deg_by: vec![0.0; N_ACT * terms],
+            pieces: Vec::with_capacity(N_ACT * terms),
+            ts: Vec::with_capacity(N_ACT * terms + 2),
         }
     }
 }
@@ -69,16 +74,6 @@ fn act_index(a: Activation) -> usize {
         Activation::NilpotentMinimum => 6,
     }
 }
-
-const ACTS: [Activation; N_ACT] = [
-    Activation::Min,
-    Activation::Prod,
-    Activation::BoundedDifference,
-    Activation::DrasticProduct,
-    Activation::EinsteinProduct,
-    Activation::HamacherProduct,
-    Activation::NilpotentMinimum,
-];
 
 /// Defuzzifies a non-empty output.
 pub(crate) fn defuzzify(
@@ -111,30 +106,45 @@ pub(crate) fn defuzzify(
 
 /// With MAX accumulation, activations of the same term and operator merge
 /// exactly: max(T(μ, a), T(μ, b)) = T(μ, max(a, b)) for every T-norm, since
-/// T-norms are monotonic.
-fn merge_max(o: &OutVar, s: &mut Scratch) {
+/// T-norms are monotonic. Fills `s.deg_by[off + t]` for each operator that
+/// occurs and returns how many operators occur, listed in `kinds` / `offs`.
+fn merged_degrees(
+    o: &OutVar,
+    s: &mut Scratch,
+    kinds: &mut [Activation; N_ACT],
+    offs: &mut [usize; N_ACT],
+) -> usize {
     let n = o.terms.len();
-    let mut used = [false; N_ACT];
+    let mut nk = 0;
     for a in &o.acts {
-        used[act_index(a.act)] = true;
-    }
-    for (k, &u) in used.iter().enumerate() {
-        if u {
-            s.deg_by[k * n..(k + 1) * n].fill(0.0);
+        let off = act_index(a.act) * n;
+        if !offs[..nk].contains(&off) {
+            kinds[nk] = a.act;
+            offs[nk] = off;
+            nk += 1;
+            s.deg_by[off..off + n].fill(0.0);
         }
-    }
-    for a in &o.acts {
-        let i = act_index(a.act) * n + a.term as usize;
+        let i = off + a.term as usize;
         s.deg_by[i] = s.deg_by[i].max(a.w);
     }
+    nk
+}
+
+/// The merged activations (see [`merged_degrees`]) as a list in `s.merged`.
+fn merge_max(o: &OutVar, s: &mut Scratch) {
+    let n = o.terms.len();
+    let mut kinds = [Activation::Min; N_ACT];
+    let mut offs = [0usize; N_ACT];
+    let nk = merged_degrees(o, s, &mut kinds, &mut offs);
     s.merged.clear();
     for t in 0..n {
-        for (k, &u) in used.iter().enumerate() {
-            if u && s.deg_by[k * n + t] > 0.0 {
+        for k in 0..nk {
+            let w = s.deg_by[offs[k] + t];
+            if w > 0.0 {
                 s.merged.push(Act {
                     term: t as u32,
-                    w: s.deg_by[k * n + t],
-                    act: ACTS[k],
+                    w,
+                    act: kinds[k],
                 });
             }
         }
@@ -144,27 +154,56 @@ fn merge_max(o: &OutVar, s: &mut Scratch) {
 fn exact_pl(o: &OutVar, kind: IntegralKind, s: &mut Scratch) -> f64 {
     let use_merged = o.agg == SNorm::Max;
     if use_merged {
+        if let Some(g) = &o.grid {
+            let n = o.terms.len();
+            let mut kinds = [Activation::Min; N_ACT];
+            let mut offs = [0usize; N_ACT];
+            let nk = merged_degrees(o, s, &mut kinds, &mut offs);
+            sweep::envelope(
+                n,
+                g,
+                &kinds[..nk],
+                &offs[..nk],
+                &s.deg_by,
+                &mut s.pieces,
+                &mut s.ts,
+                &mut s.b,
+            );
+            return integral_of(&s.b, kind);
+        }
         merge_max(o, s);
     } else {
         s.merged.clear();
         s.merged.extend_from_slice(&o.acts);
     }
-    // The aggregate folds from the zero function; MAX and SUM of 0 and f are f.
+    // The aggregate folds from the zero function.
     s.b.clear();
     s.b.push((o.lo, 0.0));
     s.b.push((o.hi, 0.0));
-    let identity_start = matches!(o.agg, SNorm::Max | SNorm::UnboundedSum);
-    for (i, a) in s.merged.iter().enumerate() {
+    // MAX(E, 0) = SUM(E, 0) = E: only the support of each activation needs
+    // merging, the rest of E is copied.
+    let support_only = matches!(o.agg, SNorm::Max | SNorm::UnboundedSum);
+    for (n, a) in s.merged.iter().enumerate() {
         let term = &o.pl[a.term as usize];
-        if i == 0 && identity_start {
+        if n == 0 && support_only {
             pl::activate(term, a.w, a.act, &mut s.b);
             continue;
         }
         pl::activate(term, a.w, a.act, &mut s.a);
-        pl::merge(&s.b, &s.a, o.agg, &mut s.c);
+        if support_only {
+            let Some((i, j)) = pl::support(&s.a) else {
+                continue;
+            };
+            pl::merge_support(&s.b, &s.a[i..=j], o.agg, &mut s.c);
+        } else {
+            pl::merge(&s.b, &s.a, o.agg, &mut s.c);
+        }
         std::mem::swap(&mut s.b, &mut s.c);
     }
-    let p = &s.b;
+    integral_of(&s.b, kind)
+}
+
+fn integral_of(p: &[Pt], kind: IntegralKind) -> f64 {
     match kind {
         IntegralKind::Cog => pl::centroid(p),
         IntegralKind::Coa => pl::bisector(p),
@@ -224,6 +263,31 @@ fn quadrature(
     }
     s.brk.sort_unstable_by(f64::total_cmp);
     s.brk.dedup();
+    // Clipping a curved term at a level (MIN at w, BDIF and NMIN at 1 − w)
+    // puts a kink or jump where the term crosses that level: find those
+    // crossings and make them breakpoints, so that the quadrature only ever
+    // integrates smooth pieces.
+    s.cum.clear();
+    for (a, &(b, e)) in s.merged.iter().zip(s.spans.iter()) {
+        if e > b {
+            continue;
+        }
+        let level = match a.act {
+            Activation::Min => a.w,
+            Activation::BoundedDifference | Activation::NilpotentMinimum => 1.0 - a.w,
+            _ => continue,
+        };
+        let term = &o.terms[a.term as usize];
+        let mut g = |x: f64| term.eval(x, 0.0, vars) - level;
+        for w in s.brk.windows(2) {
+            crossings(&mut g, w[0], w[1], &mut s.cum);
+        }
+    }
+    if !s.cum.is_empty() {
+        s.brk.extend_from_slice(&s.cum);
+        s.brk.sort_unstable_by(f64::total_cmp);
+        s.brk.dedup();
+    }
     let acts = &s.merged;
     let arena = &s.arena;
     let spans = &s.spans;
@@ -262,6 +326,37 @@ fn quadrature(
         IntegralKind::Lm => g.maxima(&mut f).0,
         IntegralKind::Rm => g.maxima(&mut f).1,
         IntegralKind::Mm => g.maxima(&mut f).2,
+    }
+}
+
+/// Pushes the sign changes of `g` on `[a, b]` (32 samples, then bisection).
+fn crossings(g: &mut dyn FnMut(f64) -> f64, a: f64, b: f64, out: &mut Vec<f64>) {
+    const S: usize = 32;
+    let dx = (b - a) / S as f64;
+    let mut x0 = a;
+    let mut g0 = g(a);
+    for k in 1..=S {
+        let x1 = if k == S { b } else { a + k as f64 * dx };
+        let g1 = g(x1);
+        if g0 * g1 < 0.0 {
+            let (mut lo, mut hi, mut glo) = (x0, x1, g0);
+            for _ in 0..100 {
+                let m = 0.5 * (lo + hi);
+                if m <= lo || m >= hi {
+                    break;
+                }
+                let gm = g(m);
+                if (gm < 0.0) == (glo < 0.0) {
+                    lo = m;
+                    glo = gm;
+                } else {
+                    hi = m;
+                }
+            }
+            out.push(0.5 * (lo + hi));
+        }
+        x0 = x1;
+        g0 = g1;
     }
 }
 

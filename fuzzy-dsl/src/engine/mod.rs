@@ -75,6 +75,7 @@ pub mod norms;
 mod pl;
 mod quadrature;
 mod sampled;
+mod sweep;
 mod weighted;
 
 use crate::diag::Diagnostic;

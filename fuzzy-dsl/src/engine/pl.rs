@@ -259,6 +259,61 @@ pub(crate) fn merge(a: &[Pt], b: &[Pt], op: SNorm, out: &mut Vec<Pt>) {
     }
 }
 
+/// The index range `[i, j]` of `p` outside which `p` is zero (one zero point
+/// kept on each side), or `None` when `p` is zero everywhere.
+pub(crate) fn support(p: &[Pt]) -> Option<(usize, usize)> {
+    let first = p.iter().position(|q| q.1 != 0.0)?;
+    let last = p.iter().rposition(|q| q.1 != 0.0)?;
+    Some((first.saturating_sub(1), (last + 1).min(p.len() - 1)))
+}
+
+/// `op(a, b)` where `b` lives on a sub-interval of `a`'s domain and is zero
+/// outside it, for an `op` with `op(a, 0) = a` (MAX, SUM): `a` is copied
+/// outside `b`'s span and merged inside it.
+pub(crate) fn merge_support(a: &[Pt], b: &[Pt], op: SNorm, out: &mut Vec<Pt>) {
+    out.clear();
+    let s = b[0].0;
+    let e = b[b.len() - 1].0;
+    // a strictly left of s, then a's left limit at s.
+    let mut i = 0;
+    while i < a.len() && a[i].0 < s {
+        out.push(a[i]);
+        i += 1;
+    }
+    if i == a.len() {
+        // b starts at a's right end: nothing to merge.
+        return;
+    }
+    let left = if i == 0 || a[i].0 == s {
+        a[i].1
+    } else {
+        let (p0, p1) = (a[i - 1], a[i]);
+        p0.1 + (p1.1 - p0.1) * ((s - p0.0) / (p1.0 - p0.0))
+    };
+    push(out, s, left);
+    // Merge on [s, e].
+    let mut ca = Cursor::new(a);
+    ca.load(i.saturating_sub(1));
+    let mut cb = Cursor::new(b);
+    let mut x = s;
+    while x < e && ca.seek(x) && cb.seek(x) {
+        let xr = ca.x1.min(cb.x1);
+        let (al, ar) = (ca.at(x), ca.at(xr));
+        let (bl, br) = (cb.at(x), cb.at(xr));
+        emit(op, out, x, xr, al, ar, bl, br);
+        x = xr;
+    }
+    // a's right limit at e, then a strictly right of e.
+    if ca.seek(e) {
+        push(out, e, ca.at(e));
+        // a[ca.i].x <= e < a[ca.i + 1].x
+        for &q in &a[ca.i + 1..] {
+            push(out, q.0, q.1);
+        }
+    }
+    // Otherwise e is a's right end and the merge above ended there.
+}
+
 /// `(∫μ dx, ∫xμ dx)` over the whole domain.
 pub(crate) fn area_moment(p: &[Pt]) -> (f64, f64) {
     let mut area = 0.0;

@@ -10,10 +10,13 @@
 //!   `⌈(n + 2)/2⌉` nodes is exact for both, so these integrals are exact up to
 //!   rounding.
 //! * Curved terms (Gaussian, Bell, sigmoids, Cosine, …) and the rational
-//!   accumulations ESUM and HSUM: smooth between breakpoints, integrated by
-//!   adaptive bisection with an 8-node Gauss–Legendre rule on each half until
-//!   the two-level estimates agree to a relative 1e-12 (the issue asks for
-//!   1e-9).
+//!   accumulations ESUM and HSUM: the breakpoints are the terms' own kinks
+//!   plus the points where a clipped curved term crosses its clipping level
+//!   (found by sampling and bisection), so each piece is smooth; each piece
+//!   is integrated by adaptive bisection with an 8-node Gauss–Legendre rule on
+//!   each half (always split at least three times, so that a feature between
+//!   the nodes of both levels is not missed) until the two-level estimates
+//!   agree to a relative 1e-12 (the issue asks for 1e-9).
 //!
 //! The bisector solves `∫ₗₒˣ μ = half` by safeguarded Newton steps; maxima are
 //! found by sampling each elementary interval and refining with golden-section
@@ -97,6 +100,7 @@ pub(crate) enum Quad<'r> {
 
 const REL_TOL: f64 = 1e-12;
 const MAX_DEPTH: u32 = 40;
+const MIN_SPLITS: u32 = 3;
 
 #[allow(clippy::too_many_arguments)]
 fn adapt(
@@ -113,7 +117,11 @@ fn adapt(
     let l = rule_integrate(f, a, m, rule);
     let r = rule_integrate(f, m, b, rule);
     let sum = (l.0 + r.0, l.1 + r.1);
-    let ok = (sum.0 - whole.0).abs() <= tol && (sum.1 - whole.1).abs() <= tol * xscale;
+    // Always split a few times first: a single rule can miss a feature that
+    // falls between its nodes on both levels.
+    let ok = MAX_DEPTH - depth >= MIN_SPLITS
+        && (sum.0 - whole.0).abs() <= tol
+        && (sum.1 - whole.1).abs() <= tol * xscale;
     if ok || depth == 0 || m <= a || m >= b {
         return sum;
     }

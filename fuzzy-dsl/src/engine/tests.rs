@@ -441,3 +441,319 @@ fn engine_is_send_sync_clone() {
     fn check<T: Clone + Send + Sync + std::fmt::Debug>() {}
     check::<Engine>();
 }
+
+#[test]
+fn sweep_and_pairwise_merge_agree() {
+    // Several overlapping terms, MAX: the knot-union sweep and the pairwise
+    // merge build the same aggregate.
+    let terms = vec![
+        tri("a", 0.0, 2.0, 5.0),
+        term(
+            "b",
+            Membership::Trapezoid {
+                a: 1.0,
+                b: 3.0,
+                c: 4.0,
+                d: 8.0,
+            },
+        ),
+        term(
+            "c",
+            Membership::Points(vec![(3.0, 0.0), (6.0, 0.7), (7.0, 0.2), (10.0, 0.9)]),
+        ),
+        term(
+            "d",
+            Membership::Rectangle {
+                start: 4.5,
+                end: 6.5,
+            },
+        ),
+    ];
+    for method in [
+        DefuzzMethod::Cog,
+        DefuzzMethod::Coa,
+        DefuzzMethod::Lm,
+        DefuzzMethod::Rm,
+        DefuzzMethod::Mm,
+    ] {
+        for act in [Activation::Min, Activation::Prod] {
+            let mut rb = block(vec![
+                rule(is("x", "lo"), vec![then("y", "a"), then("y", "c")]),
+                rule(is("x", "hi"), vec![then("y", "b"), then("y", "d")]),
+            ]);
+            rb.act = Some(act);
+            let f = fb(
+                vec![
+                    input(
+                        "x",
+                        (0.0, 10.0),
+                        vec![tri("lo", -10.0, 0.0, 10.0), tri("hi", 0.0, 10.0, 20.0)],
+                    ),
+                    output("y", (0.0, 10.0), terms.clone(), method, nan_default()),
+                ],
+                vec![rb],
+            );
+            let mut fast = Engine::compile(&f, &EngineOptions::default()).unwrap();
+            assert!(fast.outs[0].grid.is_some());
+            let mut slow = fast.clone();
+            slow.outs[0].grid = None;
+            for i in 0..=20 {
+                let x = i as f64 * 0.5;
+                let (a, b) = (eval1(&mut fast, x), eval1(&mut slow, x));
+                assert!(
+                    (a - b).abs() < 1e-12,
+                    "{method:?} {act:?} x={x}: {a} vs {b}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn not_antecedent_and_extremely_hedge() {
+    let mut f = two_rule(DefuzzMethod::Cog, nan_default());
+    // RULE 1: IF NOT (x IS hi) THEN y IS lo; RULE 2: IF x IS extremely hi THEN y IS hi.
+    f.rule_blocks[0].rules[0].antecedent = Antecedent::Not(Box::new(is("x", "hi")));
+    if let Antecedent::Is(p) = &mut f.rule_blocks[0].rules[1].antecedent {
+        p.hedges = vec![Hedge::Extremely];
+    }
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    let g = two_rule(DefuzzMethod::Cog, nan_default());
+    // At x = 3: hi = 0.3, NOT hi = 0.7 = lo; extremely(0.3) = 0.18.
+    // Same as the plain system with hi's rule weighted 0.6 (0.3 · 0.6 = 0.18).
+    let mut g = g;
+    g.rule_blocks[0].rules[1].weight = Some(0.6);
+    let mut e2 = Engine::compile(&g, &EngineOptions::default()).unwrap();
+    let (a, b) = (eval1(&mut e, 3.0), eval1(&mut e2, 3.0));
+    assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+}
+
+#[test]
+fn conclusion_weights_and_cumulative_conclusion_hedges() {
+    // z gets two conclusions from one rule; check the chained degrees.
+    let mut f = two_rule(DefuzzMethod::Cog, nan_default());
+    f.variables.push(output(
+        "z",
+        (0.0, 1.0),
+        vec![
+            term("p", Membership::Singleton(0.0)),
+            term("q", Membership::Singleton(1.0)),
+        ],
+        DefuzzMethod::WeightedSum,
+        nan_default(),
+    ));
+    let mut c1 = then("z", "p");
+    c1.hedges = vec![Hedge::Very];
+    let mut c2 = then("z", "q");
+    c2.weight = Some(0.5);
+    f.rule_blocks[0].rules[0].conclusions = vec![then("y", "lo"), c1, c2];
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    let mut out = [0.0; 2];
+    e.evaluate(&[2.0], &mut out);
+    // lo = 0.8; `very` makes it 0.64 for p and (as in fuzzylite) for the
+    // following q too, whose WITH 0.5 gives 0.32. WeightedSum = 0.64·0 + 0.32·1.
+    assert!((out[1] - 0.32).abs() < 1e-12, "{out:?}");
+}
+
+#[test]
+fn disabled_blocks_and_outputs() {
+    let mut f = two_rule(DefuzzMethod::Cog, value_default(-1.0, false));
+    f.rule_blocks[0].enabled = false;
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    assert_eq!(eval1(&mut e, 2.0), -1.0, "no block ran: DEFAULT");
+    let mut f = two_rule(DefuzzMethod::Cog, value_default(-1.0, false));
+    f.variables[1].enabled = false;
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    assert!(
+        eval1(&mut e, 2.0).is_nan(),
+        "a disabled output keeps its (initial NaN) value"
+    );
+    let mut f = two_rule(DefuzzMethod::Cog, value_default(-1.0, false));
+    f.variables[0].enabled = false;
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    assert_eq!(
+        eval1(&mut e, 2.0),
+        -1.0,
+        "propositions on a disabled input are 0"
+    );
+}
+
+#[test]
+fn rule_blocks_run_in_order() {
+    // Block 2 reads y's degrees; if it ran first it would see zeros.
+    let mut f = two_rule(DefuzzMethod::Cog, nan_default());
+    f.variables.push(output(
+        "z",
+        (0.0, 10.0),
+        vec![tri("lo", -10.0, 0.0, 10.0), tri("hi", 0.0, 10.0, 20.0)],
+        DefuzzMethod::Cog,
+        value_default(-7.0, false),
+    ));
+    f.rule_blocks
+        .push(block(vec![rule(is("y", "hi"), vec![then("z", "hi")])]));
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    let mut out = [0.0; 2];
+    e.evaluate(&[10.0], &mut out);
+    assert!((out[1] - 20.0 / 3.0).abs() < 1e-12, "{out:?}");
+    // Reversed order: z's rule sees no degree yet and z takes DEFAULT.
+    f.rule_blocks.swap(0, 1);
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    e.evaluate(&[10.0], &mut out);
+    assert_eq!(out[1], -7.0);
+}
+
+#[test]
+fn singletons_under_integral_methods() {
+    let f = fb(
+        vec![
+            input(
+                "x",
+                (0.0, 10.0),
+                vec![tri("lo", -10.0, 0.0, 10.0), tri("hi", 0.0, 10.0, 20.0)],
+            ),
+            output(
+                "y",
+                (0.0, 10.0),
+                vec![
+                    term("a", Membership::Singleton(2.0)),
+                    term("b", Membership::Singleton(8.0)),
+                ],
+                DefuzzMethod::Cog,
+                nan_default(),
+            ),
+        ],
+        vec![block(vec![
+            rule(is("x", "lo"), vec![then("y", "a")]),
+            rule(is("x", "hi"), vec![then("y", "b")]),
+        ])],
+    );
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    // x = 2.5: a 0.75, b 0.25 → (1.5 + 2) / 1.
+    assert!((eval1(&mut e, 2.5) - 3.5).abs() < 1e-12);
+    let mut g = f.clone();
+    g.variables[1].defuzzify.as_mut().unwrap().method = Some(DefuzzMethod::Mm);
+    let mut e = Engine::compile(&g, &EngineOptions::default()).unwrap();
+    assert_eq!(eval1(&mut e, 2.5), 2.0);
+}
+
+#[test]
+fn curved_terms_integrate_to_tolerance() {
+    // One Gaussian output term clipped at the rule degree: COG by symmetry,
+    // and the area checked through COA on a half-Gaussian domain.
+    let f = fb(
+        vec![
+            input("x", (0.0, 1.0), vec![tri("t", -1.0, 0.0, 1.0)]),
+            output(
+                "y",
+                (-10.0, 10.0),
+                vec![term(
+                    "g",
+                    Membership::Gaussian {
+                        mean: 1.0,
+                        sigma: 1.5,
+                    },
+                )],
+                DefuzzMethod::Cog,
+                nan_default(),
+            ),
+        ],
+        vec![block(vec![rule(is("x", "t"), vec![then("y", "g")])])],
+    );
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    // Domain asymmetric around the mean: COG = 1 + tail correction; compare with
+    // a fine midpoint sum of min(gauss, 0.6) (x = 0.4 gives degree 0.6).
+    let n = 2_000_000;
+    let (mut a, mut m) = (0.0, 0.0);
+    for i in 0..n {
+        let y = -10.0 + (i as f64 + 0.5) * 20.0 / n as f64;
+        let mu = (-(y - 1.0) * (y - 1.0) / (2.0 * 1.5 * 1.5)).exp().min(0.6);
+        a += mu;
+        m += mu * y;
+    }
+    let got = eval1(&mut e, 0.4);
+    assert!((got - m / a).abs() < 1e-8, "{got} vs {}", m / a);
+}
+
+#[test]
+fn function_terms_read_inputs() {
+    let f = fb(
+        vec![
+            input("a", (0.0, 1.0), vec![tri("all", -1.0, 0.5, 2.0)]),
+            output(
+                "y",
+                (0.0, 10.0),
+                vec![term(
+                    "f",
+                    Membership::Function {
+                        text: "2*a + 1".into(),
+                        expr: FnExpr::Binary(
+                            BinOp::Add,
+                            Box::new(FnExpr::Binary(
+                                BinOp::Mul,
+                                Box::new(FnExpr::Number(2.0)),
+                                Box::new(FnExpr::Var("a".into())),
+                            )),
+                            Box::new(FnExpr::Number(1.0)),
+                        ),
+                    },
+                )],
+                DefuzzMethod::WeightedAverage,
+                nan_default(),
+            ),
+        ],
+        vec![block(vec![rule(is("a", "all"), vec![then("y", "f")])])],
+    );
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    assert!((eval1(&mut e, 0.75) - 2.5).abs() < 1e-12);
+}
+
+#[test]
+fn probabilistic_sum_is_exact() {
+    // Two full-height rectangles overlapping on [4,6], ASUM, degrees .5 and .5:
+    // μ = .5 on [2,4) and (6,8], .75 on [4,6]. Area 2·1 + 1.5 = 3.5.
+    let f = fb(
+        vec![
+            input("x", (0.0, 10.0), vec![tri("all", -1.0, 5.0, 11.0)]),
+            output(
+                "y",
+                (0.0, 10.0),
+                vec![
+                    term(
+                        "a",
+                        Membership::Rectangle {
+                            start: 2.0,
+                            end: 6.0,
+                        },
+                    ),
+                    term(
+                        "b",
+                        Membership::Rectangle {
+                            start: 4.0,
+                            end: 9.0,
+                        },
+                    ),
+                ],
+                DefuzzMethod::Cog,
+                nan_default(),
+            ),
+        ],
+        vec![{
+            let mut b = block(vec![rule(
+                is("x", "all"),
+                vec![then("y", "a"), then("y", "b")],
+            )]);
+            b.accu = Some(SNorm::ProbabilisticSum);
+            b
+        }],
+    );
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    // x = 2: degree (2 + 1)/6 = 0.5.
+    let area = 0.5 * 2.0 + 0.75 * 2.0 + 0.5 * 3.0;
+    let moment = 0.5 * (16.0 - 4.0) / 2.0 + 0.75 * (36.0 - 16.0) / 2.0 + 0.5 * (81.0 - 36.0) / 2.0;
+    let got = eval1(&mut e, 2.0);
+    assert!(
+        (got - moment / area).abs() < 1e-12,
+        "{got} vs {}",
+        moment / area
+    );
+}
