@@ -1,11 +1,13 @@
 //! FCL text → [`crate::model`]: the pest grammar in `fcl.pest` and the lowering.
 //!
-//! A file is parsed whole first. When that fails, it is parsed again one statement
-//! at a time: each failing statement yields one diagnostic, the parser skips to the
-//! next line that starts a statement, and goes on, so that a file's syntax errors
-//! come out together. Either way the statements are lowered ([`lower`]) and put
-//! together into blocks ([`assemble`]), which also reports a missing `END_*` or a
-//! statement in the wrong block in words.
+//! The file is read in chunks of about 16 KiB of whole statements (pest's token
+//! queue for a chunk stays in cache while it is lowered). A chunk that does not
+//! parse is read again one statement at a time: each failing statement yields one
+//! diagnostic, the parser skips to the next line that starts a statement and goes
+//! on, so that a file's syntax errors come out together. Either way the statements
+//! are lowered (`lower.rs`) and put together into blocks (`assemble.rs`), which
+//! reports a missing `END_*` or a statement in the wrong block in words; the
+//! `file` rule of the grammar spells out the same block structure.
 
 mod assemble;
 pub mod grammar;
