@@ -179,6 +179,9 @@ fn instantiate(
         None => Err("fmuResourceLocation is NULL".to_string()),
         Some(uri) => super::resource::resource_dir(uri),
     };
+    if let Err(why) = &dir {
+        return Err(why.clone());
+    }
     let dir_ok = dir.as_ref().ok().filter(|d| d.is_dir()).cloned();
     let info = match crate::registry::resolve(&guid, dir_ok.as_deref()) {
         Ok(i) => i,

@@ -178,7 +178,8 @@ impl Instance {
                     &format!("{func}: {}", f.msg),
                 );
                 match f.status {
-                    Fmi2Status::Error => self.state = State::Error,
+                    // fatal is final: nothing but fmi2FreeInstance leaves it.
+                    Fmi2Status::Error if self.state != State::Fatal => self.state = State::Error,
                     Fmi2Status::Fatal => self.state = State::Fatal,
                     _ => {}
                 }
