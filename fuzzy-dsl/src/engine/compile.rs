@@ -117,6 +117,10 @@ pub(crate) struct CRule {
     /// propositions), so evaluation may stop at the first zero: 0 is the
     /// annihilator of every T-norm.
     pub and_chain: bool,
+    /// For AND chains: the fuzzification-table slots (bit i = slot i, slots
+    /// below 64 only) whose propositions map a zero membership to a zero
+    /// degree; if any of them is zero the rule cannot fire. 0 when unused.
+    pub zero_mask: u64,
     pub weight: f64,
     pub concl: (u32, u32),
 }
@@ -310,6 +314,9 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
             }
         }
         let singles = all_single.then(|| singles_of(&terms));
+        if let Some(sg) = &singles {
+            cap_brk = cap_brk.max(sg.xs.len() + 4);
+        }
         let grid = if all_pl { Grid::build(&pl) } else { None };
         if let Some(g) = &grid {
             cap_pl = cap_pl.max(g.cap);
@@ -415,9 +422,22 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
                 && ops[1..]
                     .chunks(2)
                     .all(|c| is_prop(&c[0]) && c[1] == AOp::And);
+            let mut zero_mask = 0u64;
+            if and_chain {
+                for op in ops {
+                    if let AOp::In { slot, h0, h1 } = *op {
+                        let hs = &b.hedges[h0 as usize..h1 as usize];
+                        let at_zero = hs.iter().rev().fold(0.0, |x, &h| super::norms::hedge(h, x));
+                        if slot < 64 && at_zero == 0.0 {
+                            zero_mask |= 1u64 << slot;
+                        }
+                    }
+                }
+            }
             b.rules.push(CRule {
                 ops: (o0, o1),
                 and_chain,
+                zero_mask,
                 weight: r.weight.unwrap_or(1.0),
                 concl: (c0, c1),
             });

@@ -25,7 +25,7 @@
 //!   weight (a conclusion with weight 0 is skipped); hedges on a conclusion
 //!   modify the degree for it **and the following conclusions of the same
 //!   rule**, as fuzzylite's `Consequent::modify` does.
-//! * **ACT** is MIN (clip) or PROD (scale), default MIN. **ACCU** folds the
+//! * **ACT** is any T-norm (MIN clips, PROD scales), default MIN. **ACCU** folds the
 //!   activated terms from 0. It is the ACCU of the DEFUZZIFY block, else the
 //!   ACCU of the first rule block concluding on the output, else **MAX**
 //!   (fuzzylite requires one; jFuzzyLogic's default would be SUM, which gives
@@ -41,30 +41,38 @@
 //!   engine instance ([`Engine::memory`], [`Engine::reset`]).
 //! * An output with fired rules but zero area defuzzifies to **NaN**, as in
 //!   fuzzylite. `LOCK : RANGE` clamps the defuzzified value to RANGE.
+//! * Norms and hedges use fuzzylite's 1e-6 tolerant comparisons everywhere
+//!   except inside the exact PL aggregation, which compares exactly (e.g. a
+//!   drastic sum treats only 0 as zero); the difference is at most a
+//!   1e-6-wide sliver of membership.
 //!
 //! # Defuzzification
 //!
 //! * **COG** ∫xμ/∫μ, **COA** the bisector of the area (the midpoint of the
 //!   bisecting interval when a zero gap makes it one), **LM / RM** the
 //!   smallest / largest maximiser, **MM** the mean of the **first** maximal
-//!   plateau (fuzzylite's choice). The maximal set is `{x : μ(x) ≥ h(1 −
-//!   1e-10)}` with `h = sup μ`; each connected component is a plateau.
+//!   plateau (fuzzylite's choice; fuzzylite finds it on its sample grid with a
+//!   1e-6 tolerance). The maximal set is `{x : μ(x) ≥ h(1 − ε)}` with
+//!   `h = sup μ`, `ε = 1e-15` for PL aggregates (a few ulps: their plateaus
+//!   are exactly flat) and `ε = 1e-10` for curved ones; each connected
+//!   component is a plateau, a single maximal point one of width zero.
 //!   Integrals run over RANGE (or, without RANGE, the span of the terms).
 //! * **Exact** for piecewise-linear terms (points, triangles, trapezoids,
-//!   rectangles, ramps, discrete, binary, constant) with MIN or PROD
+//!   rectangles, ramps, discrete, binary, constant) with MIN, PROD or BDIF
 //!   activation under MAX, SUM, BSUM, NSUM, DSUM or NMAX accumulation: the
-//!   aggregate is built as an exact PL function (see [`pl`]) and integrated in
+//!   aggregate is built as an exact PL function (module `engine::pl`; under MAX
+//!   by one sweep over the union of the terms' knots, `engine::sweep`) and integrated in
 //!   closed form. Under ASUM it is a polynomial between breakpoints and is
 //!   integrated with a Gauss–Legendre rule of sufficient degree (exact); under
 //!   ESUM/HSUM and for curved terms adaptive quadrature reaches a relative
-//!   1e-12 (see [`quadrature`]).
+//!   1e-12 (module `engine::quadrature`).
 //! * **COGS, WeightedAverage, WeightedSum** are fuzzylite's weighted
 //!   defuzzifiers over every fired conclusion: Sugeno Constant/Linear/Function
-//!   terms, singletons, and Tsukamoto for monotonic terms (see [`weighted`]).
+//!   terms, singletons, and Tsukamoto for monotonic terms (module `engine::weighted`).
 //!   Integral methods over an output made only of singletons use the discrete
 //!   aggregate (ACCU of ACT(μᵢ, w) at each position).
 //! * [`EngineOptions::resolution`] `= Some(n)` replaces the exact integral
-//!   defuzzifiers by fuzzylite's n-sample midpoint loops (see [`sampled`]),
+//!   defuzzifiers by fuzzylite's n-sample midpoint loops (module `engine::sampled`),
 //!   which reproduces fuzzylite's outputs bit for bit.
 
 mod compile;
@@ -267,15 +275,20 @@ impl Engine {
             outputs: &self.mem[..n],
         };
         let mut slot = 0;
+        let mut nonzero = 0u64;
         for (i, v) in self.inputs.iter().enumerate() {
             for t in &v.terms {
-                self.fz[slot] = t.eval(self.xin[i], MACHEPS, vars);
+                let mu = t.eval(self.xin[i], MACHEPS, vars);
+                self.fz[slot] = mu;
+                if mu != 0.0 && slot < 64 {
+                    nonzero |= 1u64 << slot;
+                }
                 slot += 1;
             }
         }
         for b in &self.blocks {
             if b.enabled {
-                fire_block(b, &self.fz, &mut self.outs);
+                fire_block(b, &self.fz, nonzero, &mut self.outs);
             }
         }
         for k in 0..n {
@@ -310,8 +323,8 @@ impl Engine {
     }
 
     /// Evaluates with inputs given by name; returns `(output name, value)` in
-    /// output order. Every input must be given exactly once… or at least once:
-    /// a repeated name takes its last value.
+    /// output order. Every input must be given (a name given twice takes its
+    /// last value). Allocates the result; use [`Engine::evaluate`] in loops.
     pub fn evaluate_named(
         &mut self,
         inputs: &[(&str, f64)],
@@ -400,7 +413,11 @@ fn apply_hedges(hs: &[Hedge], mut x: f64) -> f64 {
 }
 
 /// Evaluates every rule of a block and records the fired conclusions.
-fn fire_block(b: &CBlock, fz: &[f64], outs: &mut [OutVar]) {
+///
+/// `nonzero` has bit i set when fuzzification slot i (< 64) is not zero; an
+/// AND chain with a zero proposition is skipped without evaluating it (its
+/// degree would be 0, or NaN for PROD with a NaN input: neither fires).
+fn fire_block(b: &CBlock, fz: &[f64], nonzero: u64, outs: &mut [OutVar]) {
     let mut stack = [0.0f64; function::MAX_DEPTH];
     let prop = |op: &AOp| -> f64 {
         match *op {
@@ -417,6 +434,9 @@ fn fire_block(b: &CBlock, fz: &[f64], outs: &mut [OutVar]) {
         }
     };
     for r in &b.rules {
+        if r.zero_mask & nonzero != r.zero_mask {
+            continue;
+        }
         let ops = &b.ops[r.ops.0 as usize..r.ops.1 as usize];
         let antecedent = if r.and_chain {
             // Left fold of AND; stop at the first zero.

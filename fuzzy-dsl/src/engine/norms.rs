@@ -9,7 +9,7 @@
 use crate::model::{Hedge, SNorm, TNorm};
 
 /// fuzzylite's default comparison tolerance (`fuzzylite::macheps()`).
-pub(crate) const MACHEPS: f64 = 1e-6;
+pub const MACHEPS: f64 = 1e-6;
 
 /// `a == b` within `tol` (fuzzylite `Op::isEq`; NaN equals NaN).
 #[inline]
