@@ -13,10 +13,13 @@ use std::process::ExitCode;
 
 /// Wheeled mobile robot simulation and FMU packaging.
 #[derive(Parser)]
-#[command(name = "wmr", version, about)]
+#[command(name = "wmr", version, about, args_conflicts_with_subcommands = true)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand: the options of `wmr paper` (e.g. `--out DIR`).
+    #[command(flatten)]
+    paper: paper::Args,
 }
 
 #[derive(Subcommand)]
@@ -38,6 +41,6 @@ fn main() -> ExitCode {
         Some(Command::Pack(args)) => pack::run(args),
         Some(Command::ExportFmu(args)) => export_fmu::run(args),
         Some(Command::Paper(args)) => paper::run(args),
-        None => paper::run(paper::Args::default()),
+        None => paper::run(cli.paper),
     }
 }
