@@ -141,6 +141,8 @@ struct RawRobot {
     switching: Option<Spanned<crate::formation::spec::RawSwitching>>,
     #[serde(default)]
     formation_rules: Option<Spanned<String>>,
+    #[serde(default)]
+    c2_target: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -407,6 +409,7 @@ impl Source<'_> {
                 link: r.link.as_ref(),
                 switching: r.switching.as_ref(),
                 formation_rules: r.formation_rules.as_ref(),
+                c2_target: r.c2_target.as_ref(),
             };
             let err = |span: Range<usize>, msg: String| self.error_at(span, msg);
             let follower = crate::formation::spec::follower_spec(

@@ -2,7 +2,8 @@
 //! 18-20, reconstructed obstacles for 19 and 20), the ready-made multi-robot
 //! formations, a lossy link, and unseen sparse obstacle fields.
 
-use robot::formation::{DropPolicy, FormationMetrics, LinkConfig};
+use robot::formation::{C2Target, DropPolicy, FormationMetrics, LinkConfig};
+use robot::geometry::Segment;
 use robot::metrics::Metrics;
 use robot::scenario::Scenario;
 use robot::sim::Simulation;
@@ -171,4 +172,117 @@ fn the_column_and_the_line_succeed() {
         "a column: each follows the one in front"
     );
     assert_success(&run(&scenario("line3")));
+}
+
+/// A sparse field: `n` walls 40-120 cm long across the line from the start (0, 0)
+/// to a target 350-500 cm away, tilted up to ±40° from perpendicular, at least
+/// 80 cm apart (room for two robots side by side) and 70 cm from the start and the
+/// target (so the follower's slot is free there too). The leader starts facing the
+/// target ±30°, the follower in the paper's slot. Written as scenario TOML.
+fn sparse_field(seed: u64, n: usize) -> String {
+    let mut r = robot::fields::Rng::new(seed ^ 0xF0F0_1234_5678_9ABC);
+    let bearing = r.uniform() * std::f64::consts::TAU;
+    let dist = 350.0 + 150.0 * r.uniform();
+    let (ux, uy) = (bearing.sin(), bearing.cos());
+    let target = [dist * ux, dist * uy];
+    let start = nalgebra::Point2::origin();
+    let goal = nalgebra::Point2::new(target[0], target[1]);
+    let mut walls: Vec<Segment> = Vec::new();
+    for _ in 0..10_000 {
+        if walls.len() >= n {
+            break;
+        }
+        let along = (0.2 + 0.6 * r.uniform()) * dist;
+        let side = (r.uniform() - 0.5) * 160.0;
+        let (cx, cy) = (along * ux + side * uy, along * uy - side * ux);
+        let a = bearing + std::f64::consts::FRAC_PI_2 + (r.uniform() - 0.5) * 1.4;
+        let half = 0.5 * (40.0 + 80.0 * r.uniform());
+        let (dx, dy) = (half * a.sin(), half * a.cos());
+        let w = Segment::new(cx - dx, cy - dy, cx + dx, cy + dy);
+        if w.distance_to(start) < 70.0 || w.distance_to(goal) < 70.0 {
+            continue;
+        }
+        if walls
+            .iter()
+            .any(|o| robot::fields::segments_distance(o, &w) < 80.0)
+        {
+            continue;
+        }
+        walls.push(w);
+    }
+    let heading = bearing + (r.uniform() - 0.5) * 60f64.to_radians();
+    let slot =
+        robot::formation::reference_point(0.0, 0.0, heading, robot::formation::Offset::PAPER);
+    let rows: Vec<String> = walls
+        .iter()
+        .map(|w| format!("  [{}, {}, {}, {}],", w.a.x, w.a.y, w.b.x, w.b.y))
+        .collect();
+    let deg = heading.to_degrees();
+    format!(
+        "name = \"sparse{seed}\"\ndt = 0.05\nt_max = 400.0\ntarget = [{}, {}]\nobstacles = [\n{}\n]\n\
+         [[robots]]\nname = \"leader\"\nstart = [0.0, 0.0, {deg}]\n\
+         [[robots]]\nname = \"follower1\"\nfollow = \"leader\"\noffset = [50.0, 150.0]\nstart = [{}, {}, {deg}]\n",
+        target[0],
+        target[1],
+        rows.join("\n"),
+        slot[0],
+        slot[1],
+    )
+}
+
+/// Runs the fields of `seeds`; returns how many ended with every robot arrived
+/// and no collision, and the failing seeds.
+fn cross_fields(seeds: std::ops::Range<u64>, edit: impl Fn(&mut Scenario)) -> (usize, Vec<u64>) {
+    let mut failed = Vec::new();
+    for seed in seeds.clone() {
+        let text = sparse_field(seed, 3);
+        let mut s = Scenario::parse(&text, "sparse.toml", None).unwrap_or_else(|e| panic!("{e}"));
+        assert!(s.obstacles.len() >= 2, "{text}");
+        edit(&mut s);
+        if !run(&s).reached {
+            failed.push(seed);
+        }
+    }
+    (seeds.count() - failed.len(), failed)
+}
+
+/// Unseen fields: these seeds were not used while designing the controller or the
+/// switching (development used other seeds of the same generator). The leader's
+/// own navigation controller fails on a few of them by itself, so the pair is
+/// compared with the leader alone; the thresholds were fixed before this seed range
+/// was first run.
+#[test]
+fn leader_and_follower_cross_unseen_sparse_fields() {
+    let seeds = 31_000..31_040u64;
+    let n = seeds.clone().count();
+    let (solo, solo_failed) = cross_fields(seeds.clone(), |s| s.robots.truncate(1));
+    let (slot, slot_failed) = cross_fields(seeds.clone(), |_| {});
+    let (track, track_failed) = cross_fields(seeds, |s| {
+        s.robots[1].follower.as_mut().unwrap().c2_target = C2Target::Track;
+    });
+    println!(
+        "unseen sparse fields, arrived without collision: leader alone {solo}/{n} (fails {solo_failed:?}); \
+         leader + follower, C2 to the slot {slot}/{n} (fails {slot_failed:?}), \
+         C2 along the leader's track {track}/{n} (fails {track_failed:?})"
+    );
+    assert!(slot * 10 >= n * 7, "slot: {slot}/{n}");
+    assert!(track * 40 >= n * 31, "track: {track}/{n}");
+}
+
+#[test]
+fn the_scenarios_also_succeed_with_c2_along_the_track() {
+    for name in ["fig19", "fig20", "wedge5", "column4", "line3"] {
+        let mut s = scenario(name);
+        for r in &mut s.robots {
+            if let Some(f) = &mut r.follower {
+                f.c2_target = C2Target::Track;
+            }
+        }
+        let m = run(&s);
+        assert_success(&m);
+        println!(
+            "{name} (C2 along the track): RMS {:?} cm",
+            m.formation_rms_cm
+        );
+    }
 }

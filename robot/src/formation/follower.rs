@@ -13,7 +13,32 @@ use super::link::{Broadcast, Link, LinkConfig};
 use super::reference::Offset;
 use super::stats::FollowerStats;
 use super::switching::{Mode, Switch, SwitchConfig};
+use super::trail::Trail;
 use crate::kinematics::Pose;
+
+/// What C2 steers for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum C2Target {
+    /// The follower's slot (reference point), as the issue specifies.
+    #[default]
+    Slot,
+    /// A point on the followed robot's recorded track while that robot moves
+    /// (see [`Trail`]); the slot once the follower has caught up or the robot stops.
+    Track,
+}
+
+impl C2Target {
+    /// Parses `"slot"` or `"track"`.
+    pub fn parse(s: &str) -> Result<C2Target, String> {
+        match s {
+            "slot" => Ok(C2Target::Slot),
+            "track" => Ok(C2Target::Track),
+            other => Err(format!(
+                "unknown C2 target \"{other}\" (expected \"slot\" or \"track\")"
+            )),
+        }
+    }
+}
 
 /// What a scenario says about a follower.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,6 +51,8 @@ pub struct FollowerSpec {
     pub link: LinkConfig,
     /// Switching thresholds; `None`: [`SwitchConfig::for_range`] of its sensor range.
     pub switching: Option<SwitchConfig>,
+    /// What C2 steers for.
+    pub c2_target: C2Target,
     /// C1's FCL source.
     pub rules: String,
     /// Where the rules came from, for diagnostics.
@@ -41,6 +68,7 @@ impl FollowerSpec {
             offset,
             link: LinkConfig::IDEAL,
             switching: None,
+            c2_target: C2Target::Slot,
             rules: FORMATION_FCL.to_string(),
             origin: "formation.fcl".to_string(),
         }
@@ -58,6 +86,8 @@ pub struct Follower {
     c1: FormationController,
     slot: Option<Slot>,
     input: C1Input,
+    c2_target: C2Target,
+    trail: Trail,
 
     /// Statistics of the run so far.
     pub stats: FollowerStats,
@@ -89,6 +119,8 @@ impl Follower {
             c1,
             slot: None,
             input: C1Input::default(),
+            c2_target: spec.c2_target,
+            trail: Trail::default(),
 
             stats: FollowerStats::default(),
         })
@@ -135,19 +167,28 @@ impl Follower {
     }
 
     /// Sends the followed robot's `packet` over the link, takes delivery of what
-    /// has arrived by `t`, and returns the target for C2: the estimated slot, or
-    /// the follower's own position while nothing has been received.
+    /// has arrived by `t`, and returns the target for C2: the estimated slot (or,
+    /// with [`C2Target::Track`] while in C2 and the followed robot moves, the
+    /// pursuit point on its track), or the follower's own position while nothing
+    /// has been received.
     pub fn receive(&mut self, t: f64, packet: Broadcast, own: &Pose) -> [f64; 2] {
         self.link.send(packet);
         self.link.deliver(t);
-        self.slot = self
-            .link
-            .estimate(t)
-            .map(|e| Slot::of(e.pose, e.v, e.omega, self.offset));
-        match &self.slot {
-            Some(s) => s.point,
-            None => [own.x, own.y],
+        let estimate = self.link.estimate(t);
+        self.slot = estimate.map(|e| Slot::of(e.pose, e.v, e.omega, self.offset));
+        let Some(e) = estimate else {
+            return [own.x, own.y];
+        };
+        if self.c2_target == C2Target::Track {
+            self.trail.record([e.pose[0], e.pose[1]]);
+            let moving = e.v.abs() > super::run::STOP_SPEED;
+            if moving && self.mode() == Mode::Avoidance {
+                if let Some(p) = self.trail.pursuit([own.x, own.y], self.offset.distance_cm) {
+                    return p;
+                }
+            }
         }
+        self.slot.map_or([own.x, own.y], |s| s.point)
     }
 
     /// Picks the controller for this step and returns its wheel speeds.

@@ -7,6 +7,7 @@
 //! offset = [50.0, 150.0]         # slot: distance (cm), bearing (deg) from its heading
 //! start = [25.0, -43.3, 0.0]
 //! formation_rules = "../rules/formation.fcl"   # C1; default: the bundled rules
+//! c2_target = "slot"            # what C2 steers for: "slot" (default) or "track"
 //! [robots.link]                  # optional; default: ideal
 //! latency_s = 0.0
 //! drop_probability = 0.1
@@ -25,7 +26,7 @@
 //! [`follower_spec`] for every robot and [`check_chains`] once, so the rules for
 //! formations live in one place.
 
-use super::follower::FollowerSpec;
+use super::follower::{C2Target, FollowerSpec};
 use super::link::{DropPolicy, LinkConfig};
 use super::reference::Offset;
 use super::switching::SwitchConfig;
@@ -69,6 +70,8 @@ pub struct RawFollow<'a> {
     pub switching: Option<&'a Spanned<RawSwitching>>,
     /// `formation_rules`.
     pub formation_rules: Option<&'a Spanned<String>>,
+    /// `c2_target`.
+    pub c2_target: Option<&'a Spanned<String>>,
 }
 
 /// Builds a scenario error at a byte span (the parser's error constructor).
@@ -104,6 +107,7 @@ pub fn follower_spec<E>(
             raw.link.map(|v| ("link", v.span())),
             raw.switching.map(|v| ("switching", v.span())),
             raw.formation_rules.map(|v| ("formation_rules", v.span())),
+            raw.c2_target.map(|v| ("c2_target", v.span())),
         ];
         if let Some((key, span)) = stray.into_iter().flatten().next() {
             return Err(err(
@@ -131,6 +135,9 @@ pub fn follower_spec<E>(
     }
     if let Some(s) = raw.switching {
         spec.switching = Some(switch_config(s, sensor_range, err)?);
+    }
+    if let Some(v) = raw.c2_target {
+        spec.c2_target = C2Target::parse(v.get_ref()).map_err(|e| err(v.span(), e))?;
     }
     if let Some(r) = raw.formation_rules {
         let path = PathBuf::from(r.get_ref());
@@ -259,6 +266,7 @@ pub fn root_of(followed: &[Option<usize>], i: usize) -> usize {
 
 #[cfg(test)]
 mod tests {
+    use crate::formation::C2Target;
     use crate::scenario::{Scenario, ScenarioError};
 
     const PAIR: &str = r#"name = "pair"
@@ -289,6 +297,7 @@ start = [25.0, -43.3, 0.0]
         assert!((f.offset.bearing_deg() - 150.0).abs() < 1e-12);
         assert_eq!(f.link, crate::formation::LinkConfig::IDEAL);
         assert_eq!(f.switching, None);
+        assert_eq!(f.c2_target, C2Target::Slot);
         let text = format!(
             "{PAIR}[robots.link]\nlatency_s = 0.1\ndrop_probability = 0.25\nseed = 9\non_drop = \"hold\"\n[robots.switching]\nhold_s = 2.0\n"
         );
@@ -359,6 +368,20 @@ start = [25.0, -43.3, 0.0]
         assert!(
             e.message.contains("exit_cm"),
             "enter above exit breaks the hysteresis: {e}"
+        );
+        let e = err(&PAIR.replace(
+            "offset = [50.0, 150.0]",
+            "offset = [50.0, 150.0]\nc2_target = \"wall\"",
+        ));
+        assert_eq!(e.key.as_deref(), Some("robots[1].c2_target"), "{e}");
+        let ok = PAIR.replace(
+            "offset = [50.0, 150.0]",
+            "offset = [50.0, 150.0]\nc2_target = \"track\"",
+        );
+        let s = Scenario::parse(&ok, "s.toml", None).unwrap();
+        assert_eq!(
+            s.robots[1].follower.as_ref().unwrap().c2_target,
+            C2Target::Track
         );
         let e = err(&format!("{PAIR}[robots.switching]\nhold_s = -1.0\n"));
         assert_eq!(e.key.as_deref(), Some("robots[1].switching.hold_s"), "{e}");
