@@ -19,12 +19,15 @@ pub enum ModelKind {
     Robot,
     /// A controller from any FCL file.
     FuzzyController,
+    /// A leader and its followers.
+    Formation,
 }
 
 /// The metadata of every model with a fixed interface, in packing order.
 pub fn builtin_models() -> Vec<ModelInfo> {
     vec![
         models::robot_fmu::info(),
+        models::formation_fmu::info(),
         models::kinematics::info(),
         models::distance_sensor::info(),
         models::position_direction::info(),
@@ -68,6 +71,7 @@ pub fn create(info: &ModelInfo, ctx: &Context) -> Result<Box<dyn Model>, String>
         ModelKind::PositionDirection => Box::new(models::position_direction::PositionDirection),
         ModelKind::DistanceSensor => Box::new(models::distance_sensor::DistanceSensor::default()),
         ModelKind::Robot => Box::new(models::robot_fmu::RobotModel::new(ctx)),
+        ModelKind::Formation => Box::new(models::formation_fmu::FormationModel::new(ctx)),
         ModelKind::FuzzyController => {
             Box::new(models::fuzzy_controller::FuzzyController::new(info)?)
         }

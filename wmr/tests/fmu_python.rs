@@ -80,8 +80,8 @@ fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
     text
 }
 
-/// The models `wmr pack` writes (Robot, Formation once the formation model
-/// exists, Kinematics, DistanceSensor, PositionDirection, FuzzyController).
+/// The models `wmr pack` writes (Robot, Formation, Kinematics, DistanceSensor,
+/// PositionDirection, FuzzyController).
 fn packed_models() -> Vec<String> {
     fmu::package::packed_models()
         .expect("model metadata")
@@ -95,6 +95,7 @@ fn pack_writes_every_fmu_and_the_ssp() {
     let models = packed_models();
     for m in [
         "Robot",
+        "Formation",
         "Kinematics",
         "DistanceSensor",
         "PositionDirection",
@@ -174,19 +175,38 @@ fn robot_ssp_in_fmpy_reaches_the_fig16_target_like_robot_fmu() {
     assert!(text.contains("1 passed, 0 failed"), "{text}");
 }
 
+#[test]
+fn formation_fmu_in_fmpy_reproduces_wmr_simulate_of_fig19() {
+    let dir = scratch("formation-vs-sim");
+    let fmu = packed().join("Formation.fmu");
+    let scenario = root().join("scenarios/fig19.toml");
+    let json = simulate_json(&scenario, &dir);
+    let text = run_python(
+        "formation_vs_simulate.py",
+        &[fmu.as_os_str(), scenario.as_os_str(), json.as_os_str()],
+    );
+    assert!(text.contains("1 passed, 0 failed"), "{text}");
+}
+
 /// `fcl`, built next to `wmr` (`fcl export-fmu` runs the `wmr` beside it).
+/// Cargo does not rebuild another package's binary for this test, so build it
+/// here (a no-op when it is fresh), or a stale `fcl eval` would be compared.
 fn fcl() -> PathBuf {
-    let fcl = Path::new(wmr()).with_file_name("fcl");
-    if !fcl.is_file() {
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let mut cmd = Command::new(cargo);
-        cmd.args(["build", "-p", "fuzzy-dsl", "--bin", "fcl"]);
-        if !cfg!(debug_assertions) {
-            cmd.arg("--release");
-        }
-        assert!(cmd.status().unwrap().success(), "cannot build fcl");
-    }
-    fcl
+    static BUILT: OnceLock<PathBuf> = OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let mut cmd = Command::new(cargo);
+            cmd.args(["build", "-p", "fuzzy-dsl", "--bin", "fcl"]);
+            if !cfg!(debug_assertions) {
+                cmd.arg("--release");
+            }
+            assert!(cmd.status().unwrap().success(), "cannot build fcl");
+            let fcl = Path::new(wmr()).with_file_name("fcl");
+            assert!(fcl.is_file(), "{} missing after building it", fcl.display());
+            fcl
+        })
+        .clone()
 }
 
 #[test]

@@ -3,6 +3,7 @@
 
 pub mod defaults;
 pub mod distance_sensor;
+pub mod formation_fmu;
 pub mod fuzzy_controller;
 pub mod kinematics;
 pub mod obstacles;
