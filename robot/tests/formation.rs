@@ -286,3 +286,18 @@ fn the_scenarios_also_succeed_with_c2_along_the_track() {
         );
     }
 }
+
+#[test]
+fn figs_18_to_20_succeed_at_other_step_sizes() {
+    for dt in [0.01, 0.1] {
+        for name in ["fig18", "fig19", "fig20"] {
+            let mut s = scenario(name);
+            s.dt = dt;
+            let m = run(&s);
+            assert_success(&m);
+            if name == "fig18" {
+                assert!(m.formation_rms_cm.unwrap() <= 5.0, "dt {dt}: {m:?}");
+            }
+        }
+    }
+}
