@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Robot" guid="{30d2842d-ebc7-0803-8c3a-4cc51576a26b}" description="The complete wheeled mobile robot with fuzzy navigation (paper figs 1, 15-17)" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Robot" guid="{c58f080a-e0a1-6ee9-ce6e-6072e01fded0}" description="The complete wheeled mobile robot with fuzzy navigation (paper figs 1, 15-17)" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Robot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -144,7 +144,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="min_clearance" valueReference="31" description="Smallest body-to-obstacle distance so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="min_clearance" valueReference="31" description="Smallest body-to-obstacle distance so far (+inf without obstacles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 33 -->

@@ -238,7 +238,7 @@ pub fn info() -> ModelInfo {
             MIN_CLEARANCE,
             "min_clearance",
             "cm",
-            "Smallest body-to-obstacle distance so far",
+            "Smallest body-to-obstacle distance so far (+inf without obstacles)",
         ),
         real(
             PATH_LENGTH,
@@ -453,15 +453,8 @@ impl RobotModel {
         v.set_real(V_RIGHT, s.v_right);
         v.set_boolean(ARRIVED, r.stats.arrived_at.is_some());
         v.set_integer(COLLISIONS, r.stats.collisions() as i32);
-        let c = r.stats.min_clearance;
-        v.set_real(
-            MIN_CLEARANCE,
-            if c.is_finite() {
-                c
-            } else {
-                r.robot.config().sensors.range
-            },
-        );
+        // +inf while there is nothing to clear (no obstacles), as in the simulation.
+        v.set_real(MIN_CLEARANCE, r.stats.min_clearance);
         v.set_real(PATH_LENGTH, r.stats.path_length);
     }
 }
