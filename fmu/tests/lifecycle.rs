@@ -11,7 +11,11 @@ use fmu::model::Context;
 use std::path::PathBuf;
 
 fn resources(info: &fmu::meta::ModelInfo, tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("fmu-lifecycle-{}-{tag}", std::process::id()));
+    // One directory per call: tests run in parallel and must not rewrite a
+    // resource another instance is reading.
+    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let d = std::env::temp_dir().join(format!("fmu-lifecycle-{}-{tag}-{n}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     for (n, data) in &info.resources {
         std::fs::write(d.join(n), data).unwrap();
