@@ -8,3 +8,6 @@ cargo fmt --all -- --check
 cargo build --release --workspace --all-targets
 cargo clippy --release --workspace --all-targets -- -D warnings
 cargo test --release --workspace
+cargo run --release
+python3 scripts/check_out.py out
+python3 scripts/readme_check.py
