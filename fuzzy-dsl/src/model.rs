@@ -159,8 +159,7 @@ pub struct DefaultValue {
 
 impl PartialEq for DefaultValue {
     fn eq(&self, other: &Self) -> bool {
-        let same_value =
-            self.value == other.value || (self.value.is_nan() && other.value.is_nan());
+        let same_value = self.value == other.value || (self.value.is_nan() && other.value.is_nan());
         same_value && self.keep_previous == other.keep_previous && self.explicit == other.explicit
     }
 }
