@@ -112,7 +112,7 @@ fn extent(var: &Variable) -> (f64, f64) {
             other => model_numbers(other).into_iter().for_each(&mut take),
         }
     }
-    if !(hi > lo) {
+    if lo >= hi {
         let c = if lo.is_finite() { lo } else { 0.0 };
         return (c - 1.0, c + 1.0);
     }

@@ -95,7 +95,7 @@ impl Frame {
 
 /// About five "nice" tick values covering `[lo, hi]`.
 pub fn ticks(lo: f64, hi: f64) -> Vec<f64> {
-    if !(hi > lo) || !lo.is_finite() || !hi.is_finite() {
+    if lo >= hi || !lo.is_finite() || !hi.is_finite() {
         return Vec::new();
     }
     let raw = (hi - lo) / 5.0;
