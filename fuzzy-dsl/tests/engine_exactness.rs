@@ -334,7 +334,10 @@ fn snorm(s: SNorm, a: f64, b: f64) -> f64 {
     }
 }
 
-/// `None` when no rule fires.
+/// What [`brute_force`] returns for LM, RM or MM when the maximum is a tie.
+const TIE: f64 = f64::INFINITY;
+
+/// `None` when no rule fires; [`TIE`] when the maximum cannot be resolved.
 fn brute_force(s: &System, n: usize) -> Option<f64> {
     let ins = input_shapes();
     let mut acts = Vec::new();
@@ -407,6 +410,18 @@ fn brute_force(s: &System, n: usize) -> Option<f64> {
         }
         _ => {
             let h = ys.iter().fold(f64::NEG_INFINITY, |m, &y| m.max(y));
+            // Two separate regions within 1e-4 of the maximum are a tie that
+            // sampling cannot resolve (which peak a sample lands closest to is
+            // chance); LM, RM and MM are discontinuous there, so skip the case.
+            let near = h - 1e-4 * h.abs();
+            let regions = ys
+                .windows(2)
+                .filter(|w| w[0] < near && w[1] >= near)
+                .count()
+                + usize::from(ys[0] >= near);
+            if regions > 1 {
+                return Some(TIE);
+            }
             let thr = h - 1e-12 * h.abs();
             let first = ys.iter().position(|&y| y >= thr).unwrap();
             let last = ys.iter().rposition(|&y| y >= thr).unwrap();
@@ -459,6 +474,7 @@ proptest! {
         let got = out[0];
         match brute_force(&s, samples()) {
             None => prop_assert!(got.is_nan(), "no rule fired, DEFAULT is NaN, got {got}"),
+            Some(TIE) => {}
             Some(want) => {
                 if want.is_nan() {
                     prop_assert!(got.is_nan(), "zero area: want NaN, got {got}");
