@@ -197,7 +197,10 @@ fn fcl() -> PathBuf {
         .get_or_init(|| {
             let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
             let mut cmd = Command::new(cargo);
-            cmd.args(["build", "-p", "fuzzy-dsl", "--bin", "fcl"]);
+            // `--workspace` keeps the workspace's feature unification: building
+            // `-p fuzzy-dsl` alone resolves features differently and overwrites
+            // the (hash-less, cdylib) libfuzzy_dsl.rlib that later doctests link.
+            cmd.args(["build", "--workspace", "--bin", "fcl"]);
             if !cfg!(debug_assertions) {
                 cmd.arg("--release");
             }
