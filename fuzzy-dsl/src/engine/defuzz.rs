@@ -3,6 +3,7 @@
 //! or fuzzylite's sampled loops.
 
 use super::compile::{Act, IntegralKind, Method, OutVar};
+use super::curved;
 use super::membership::{knots_right, Vars};
 use super::norms::{snorm, tnorm};
 use super::pl::{self, snorm_keeps_pl, Pt};
@@ -222,6 +223,9 @@ fn quadrature(
 ) -> f64 {
     if o.agg == SNorm::Max {
         merge_max(o, s);
+        if kind == IntegralKind::Cog {
+            return curved::max_centroid(o, &s.merged, vars, &mut s.brk, &mut s.cum, &gl[8]);
+        }
     } else {
         s.merged.clear();
         s.merged.extend_from_slice(&o.acts);

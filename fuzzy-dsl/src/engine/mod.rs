@@ -76,6 +76,7 @@
 //!   which reproduces fuzzylite's outputs bit for bit.
 
 mod compile;
+mod curved;
 mod defuzz;
 mod function;
 mod membership;

@@ -94,8 +94,11 @@ pub(crate) fn rule_integrate(
 pub(crate) enum Quad<'r> {
     /// A rule exact for the integrand (polynomial between breakpoints).
     Fixed(&'r [(f64, f64)]),
-    /// Adaptive bisection with the given 8-point rule.
+    /// Adaptive bisection with the given 8-point rule, always splitting a few
+    /// times first (for integrands whose kinks are not all breakpoints).
     Adaptive(&'r [(f64, f64)]),
+    /// Adaptive bisection for an integrand known to be smooth on the interval.
+    Smooth(&'r [(f64, f64)]),
 }
 
 const REL_TOL: f64 = 1e-12;
@@ -113,20 +116,35 @@ fn adapt(
     rule: &[(f64, f64)],
     depth: u32,
 ) -> (f64, f64) {
+    adapt_from(f, a, b, whole, tol, xscale, rule, depth, MIN_SPLITS)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn adapt_from(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    whole: (f64, f64),
+    tol: f64,
+    xscale: f64,
+    rule: &[(f64, f64)],
+    depth: u32,
+    min_splits: u32,
+) -> (f64, f64) {
     let m = 0.5 * (a + b);
     let l = rule_integrate(f, a, m, rule);
     let r = rule_integrate(f, m, b, rule);
     let sum = (l.0 + r.0, l.1 + r.1);
     // Always split a few times first: a single rule can miss a feature that
     // falls between its nodes on both levels.
-    let ok = MAX_DEPTH - depth >= MIN_SPLITS
+    let ok = MAX_DEPTH - depth >= min_splits
         && (sum.0 - whole.0).abs() <= tol
         && (sum.1 - whole.1).abs() <= tol * xscale;
     if ok || depth == 0 || m <= a || m >= b {
         return sum;
     }
-    let l = adapt(f, a, m, l, 0.5 * tol, xscale, rule, depth - 1);
-    let r = adapt(f, m, b, r, 0.5 * tol, xscale, rule, depth - 1);
+    let l = adapt_from(f, a, m, l, 0.5 * tol, xscale, rule, depth - 1, min_splits);
+    let r = adapt_from(f, m, b, r, 0.5 * tol, xscale, rule, depth - 1, min_splits);
     (l.0 + r.0, l.1 + r.1)
 }
 
@@ -149,6 +167,11 @@ pub(crate) fn integrate(
             let whole = rule_integrate(f, a, b, rule);
             let tol = (REL_TOL * scale).max(1e-300);
             adapt(f, a, b, whole, tol, xscale, rule, MAX_DEPTH)
+        }
+        Quad::Smooth(rule) => {
+            let whole = rule_integrate(f, a, b, rule);
+            let tol = (REL_TOL * scale).max(1e-300);
+            adapt_from(f, a, b, whole, tol, xscale, rule, MAX_DEPTH, 0)
         }
     }
 }
