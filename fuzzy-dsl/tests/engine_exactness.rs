@@ -22,6 +22,9 @@ enum Shape {
     Rect(f64, f64),
     Ramp(f64, f64),
     Points(Vec<(f64, f64)>),
+    Gauss(f64, f64),
+    Bell(f64, f64, f64),
+    Cos(f64, f64),
 }
 
 impl Shape {
@@ -32,6 +35,13 @@ impl Shape {
             Shape::Rect(start, end) => Membership::Rectangle { start, end },
             Shape::Ramp(start, end) => Membership::Ramp { start, end },
             Shape::Points(p) => Membership::Points(p),
+            Shape::Gauss(mean, sigma) => Membership::Gaussian { mean, sigma },
+            Shape::Bell(center, width, slope) => Membership::Bell {
+                center,
+                width,
+                slope,
+            },
+            Shape::Cos(center, width) => Membership::Cosine { center, width },
         }
     }
 
@@ -85,6 +95,15 @@ impl Shape {
                     }
                 }
                 p[p.len() - 1].1
+            }
+            Shape::Gauss(m, sd) => (-(x - m) * (x - m) / (2.0 * sd * sd)).exp(),
+            Shape::Bell(c, w, sl) => 1.0 / (1.0 + ((x - c) / w).abs().powf(2.0 * sl)),
+            Shape::Cos(c, w) => {
+                if (x - c).abs() > 0.5 * w {
+                    0.0
+                } else {
+                    0.5 * (1.0 + (2.0 * std::f64::consts::PI / w * (x - c)).cos())
+                }
             }
         }
     }
@@ -161,6 +180,38 @@ fn rule_spec(n_out: usize) -> impl Strategy<Value = RuleSpec> {
             out_term,
             weight,
         })
+}
+
+fn curved_shape() -> impl Strategy<Value = Shape> {
+    prop_oneof![
+        (-1.0f64..11.0, 0.1f64..3.0).prop_map(|(m, s)| Shape::Gauss(m, s)),
+        (-1.0f64..11.0, 0.2f64..3.0, 0.5f64..4.0).prop_map(|(c, w, s)| Shape::Bell(c, w, s)),
+        (-1.0f64..11.0, 0.5f64..8.0).prop_map(|(c, w)| Shape::Cos(c, w)),
+        shape(),
+    ]
+}
+
+/// Random systems with curved output terms, MAX accumulation and COG.
+fn curved_system() -> impl Strategy<Value = System> {
+    prop::collection::vec(curved_shape(), 1..5).prop_flat_map(|out_terms| {
+        let n = out_terms.len();
+        (
+            Just(out_terms),
+            prop::collection::vec(rule_spec(n), 1..7),
+            prop_oneof![Just(Activation::Min), Just(Activation::Prod)],
+            0.0f64..10.0,
+            0.0f64..10.0,
+        )
+            .prop_map(|(out_terms, rules, act, a, b)| System {
+                out_terms,
+                rules,
+                act,
+                accu: SNorm::Max,
+                method: DefuzzMethod::Cog,
+                a,
+                b,
+            })
+    })
 }
 
 fn system() -> impl Strategy<Value = System> {
@@ -485,6 +536,29 @@ proptest! {
                     } * (HI - LO);
                     prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want} ({:?})", s.method);
                 }
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// Curved terms (Gaussian, Bell, Cosine, mixed with PL ones): COG within
+    /// 1e-6 of the range (the brute force's own error is far smaller on these
+    /// continuous aggregates, apart from rectangles' jumps).
+    #[test]
+    fn curved_cog_matches_brute_force(s in curved_system()) {
+        let mut engine = Engine::compile(&build(&s), &EngineOptions::default()).unwrap();
+        let mut out = [0.0];
+        engine.evaluate(&[s.a, s.b], &mut out);
+        let got = out[0];
+        match brute_force(&s, samples()) {
+            None => prop_assert!(got.is_nan()),
+            Some(want) if want.is_nan() => prop_assert!(got.is_nan()),
+            Some(want) => {
+                let tol = if cfg!(debug_assertions) { 1e-5 } else { 1e-6 } * (HI - LO);
+                prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");
             }
         }
     }
