@@ -65,7 +65,10 @@ fn packed() -> &'static Path {
 }
 
 fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
+    // `fcl export-fmu` (run by some scripts) finds `wmr` through WMR_EXE,
+    // since the test's `fcl` is built in a target directory of its own.
     let out = Command::new(python())
+        .env("WMR_EXE", wmr())
         .arg(root().join("tests/python").join(script))
         .args(args)
         .output()
@@ -188,24 +191,36 @@ fn formation_fmu_in_fmpy_reproduces_wmr_simulate_of_fig19() {
     assert!(text.contains("1 passed, 0 failed"), "{text}");
 }
 
-/// `fcl`, built next to `wmr` (`fcl export-fmu` runs the `wmr` beside it).
-/// Cargo does not rebuild another package's binary for this test, so build it
-/// here (a no-op when it is fresh), or a stale `fcl eval` would be compared.
+/// `fcl`, built for this test. Cargo does not rebuild another package's
+/// binary for this test, so build it here (a no-op when it is fresh), or a
+/// stale `fcl eval` would be compared.
+///
+/// It is built in a target directory of its own (`<target>/fcl-for-tests`):
+/// building one binary alone resolves dependency features without the
+/// dev-dependencies, and in the shared target directory that would rebuild
+/// and overwrite the hash-less (cdylib) `libfmu.rlib` and `libfuzzy_dsl.rlib`
+/// that the doctests run after this test link against.
 fn fcl() -> PathBuf {
     static BUILT: OnceLock<PathBuf> = OnceLock::new();
     BUILT
         .get_or_init(|| {
+            let profile_dir = Path::new(wmr()).parent().expect("profile directory");
+            let target = profile_dir
+                .parent()
+                .expect("target directory")
+                .join("fcl-for-tests");
             let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
             let mut cmd = Command::new(cargo);
-            // `--workspace` keeps the workspace's feature unification: building
-            // `-p fuzzy-dsl` alone resolves features differently and overwrites
-            // the (hash-less, cdylib) libfuzzy_dsl.rlib that later doctests link.
-            cmd.args(["build", "--workspace", "--bin", "fcl"]);
-            if !cfg!(debug_assertions) {
+            cmd.args(["build", "-p", "fuzzy-dsl", "--bin", "fcl", "--target-dir"])
+                .arg(&target);
+            let profile = if cfg!(debug_assertions) {
+                "debug"
+            } else {
                 cmd.arg("--release");
-            }
+                "release"
+            };
             assert!(cmd.status().unwrap().success(), "cannot build fcl");
-            let fcl = Path::new(wmr()).with_file_name("fcl");
+            let fcl = target.join(profile).join("fcl");
             assert!(fcl.is_file(), "{} missing after building it", fcl.display());
             fcl
         })
@@ -253,6 +268,7 @@ fn fcl_export_fmu_refuses_invalid_fcl_with_diagnostics() {
     .unwrap();
     let fmu = dir.join("bad.fmu");
     let out = Command::new(fcl())
+        .env("WMR_EXE", wmr())
         .arg("export-fmu")
         .arg(&bad)
         .arg("-o")
