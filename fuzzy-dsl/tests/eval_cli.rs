@@ -395,6 +395,53 @@ fn bench_reports_ns_per_evaluation_and_evaluations_per_second() {
 }
 
 #[test]
+fn bench_passes_evaluates_a_fixed_count() {
+    let rules = scratch("room_passes.fcl", FCL);
+    let table = scratch("passes.fld", "hum temp\n50 5\n10 20\n30 25\n");
+    let evaluations = |passes: &str| {
+        let out = fcl(
+            &[
+                "bench",
+                rules.to_str().unwrap(),
+                "--input",
+                table.to_str().unwrap(),
+                "--passes",
+                passes,
+            ],
+            None,
+        );
+        assert!(out.status.success(), "{}", stderr(&out));
+        let report = stdout(&out);
+        let line = report
+            .lines()
+            .find_map(|l| l.strip_prefix("evaluations: "))
+            .unwrap_or_else(|| panic!("no evaluation count in\n{report}"));
+        line.split_whitespace()
+            .next()
+            .unwrap()
+            .parse::<u64>()
+            .unwrap()
+    };
+    let one = evaluations("1");
+    // One pass is whole passes over the 3 rows, at least 1024 evaluations.
+    assert!(one >= 1024 && one % 3 == 0, "{one}");
+    assert_eq!(evaluations("3"), 3 * one);
+    // --passes replaces the timed measurement.
+    let out = fcl(
+        &[
+            "bench",
+            rules.to_str().unwrap(),
+            "--passes",
+            "1",
+            "--seconds",
+            "1",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+}
+
+#[test]
 fn bench_needs_a_range_for_random_rows() {
     let no_range = FCL.replacen("    RANGE := (0 .. 40);\n", "", 1);
     let rules = scratch("room_norange.fcl", &no_range);

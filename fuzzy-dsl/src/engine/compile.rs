@@ -445,9 +445,9 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
         blocks.push(b);
     }
 
-    // Gauss–Legendre rules: 8 nodes for the adaptive rule, and enough nodes to
+    // Gauss–Legendre rules: 8 and 16 nodes for the adaptive rules, and enough nodes to
     // integrate the ASUM polynomial of the largest activation count exactly.
-    let max_m = 8.max(max_acts.min(512) / 2 + 2);
+    let max_m = 16.max(max_acts.min(512) / 2 + 2);
     let mut gl = vec![Vec::new()];
     for m in 1..=max_m {
         gl.push(gauss_legendre(m));

@@ -21,7 +21,7 @@ use super::compile::{Act, OutVar};
 use super::defuzz::act_tnorm;
 use super::membership::Vars;
 use super::norms::tnorm;
-use super::quadrature::{integrate, Quad};
+use super::quadrature::{integrate, GaussRule, Quad};
 use crate::model::Activation;
 
 /// Samples over the whole range for locating switches (spread over the
@@ -267,7 +267,7 @@ fn piece(
     b: f64,
     scale: f64,
     xs: f64,
-    rule: &[(f64, f64)],
+    (hi, lo): (GaussRule<'_>, GaussRule<'_>),
     acc: &mut (f64, f64),
     depth: u32,
 ) {
@@ -286,8 +286,8 @@ fn piece(
             switch_point(o, acts, vars, m, b - eps, sm, sb)
         };
         if r > a && r < b {
-            piece(o, acts, vars, a, r, scale, xs, rule, acc, depth - 1);
-            piece(o, acts, vars, r, b, scale, xs, rule, acc, depth - 1);
+            piece(o, acts, vars, a, r, scale, xs, (hi, lo), acc, depth - 1);
+            piece(o, acts, vars, r, b, scale, xs, (hi, lo), acc, depth - 1);
             return;
         }
     }
@@ -300,7 +300,7 @@ fn piece(
         acc.1 += act.w * 0.5 * (b - a) * (a + b);
     } else {
         let mut f = |x: f64| value(o, act, x, vars).0;
-        let (ia, im) = integrate(&mut f, a, b, Quad::Smooth(rule), scale, xs);
+        let (ia, im) = integrate(&mut f, a, b, Quad::Smooth(hi, lo), scale, xs);
         acc.0 += ia;
         acc.1 += im;
     }
@@ -313,7 +313,8 @@ pub(crate) fn max_centroid(
     vars: Vars<'_>,
     brk: &mut Vec<f64>,
     extra: &mut Vec<f64>,
-    rule: &[(f64, f64)],
+    hi: &[(f64, f64)],
+    lo: &[(f64, f64)],
 ) -> f64 {
     brk.clear();
     brk.push(o.lo);
@@ -365,7 +366,7 @@ pub(crate) fn max_centroid(
     let xs = o.lo.abs().max(o.hi.abs()).max(1.0);
     let mut acc = (0.0, 0.0);
     for w in brk.windows(2) {
-        piece(o, acts, vars, w[0], w[1], scale, xs, rule, &mut acc, 48);
+        piece(o, acts, vars, w[0], w[1], scale, xs, (hi, lo), &mut acc, 48);
     }
     let (area, moment) = acc;
     moment / area

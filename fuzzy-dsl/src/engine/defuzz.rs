@@ -156,20 +156,25 @@ fn exact_pl(o: &OutVar, kind: IntegralKind, s: &mut Scratch) -> f64 {
     let use_merged = o.agg == SNorm::Max;
     if use_merged {
         if let Some(g) = &o.grid {
-            let n = o.terms.len();
             let mut kinds = [Activation::Min; N_ACT];
             let mut offs = [0usize; N_ACT];
-            let nk = merged_degrees(o, s, &mut kinds, &mut offs);
-            sweep::envelope(
-                n,
-                g,
-                &kinds[..nk],
-                &offs[..nk],
-                &s.deg_by,
-                &mut s.pieces,
-                &mut s.ts,
-                &mut s.b,
-            );
+            let first = o.acts[0].act;
+            // Under ACCU MAX with one activation operator, the per-term
+            // degrees that rule firing accumulated are the merged degrees.
+            let (nk, deg) = if o.accu == Some(SNorm::Max) && o.acts.iter().all(|a| a.act == first) {
+                kinds[0] = first;
+                (1, &o.deg[..])
+            } else {
+                (merged_degrees(o, s, &mut kinds, &mut offs), &s.deg_by[..])
+            };
+            let (kinds, offs) = (&kinds[..nk], &offs[..nk]);
+            if kind == IntegralKind::Cog {
+                // The centroid needs only two sums: take them while sweeping.
+                let mut am = sweep::AreaMoment::default();
+                sweep::envelope(g, kinds, offs, deg, &mut s.pieces, &mut s.ts, &mut am);
+                return am.moment / am.area;
+            }
+            sweep::envelope(g, kinds, offs, deg, &mut s.pieces, &mut s.ts, &mut s.b);
             return integral_of(&s.b, kind);
         }
         merge_max(o, s);
@@ -224,7 +229,9 @@ fn quadrature(
     if o.agg == SNorm::Max {
         merge_max(o, s);
         if kind == IntegralKind::Cog {
-            return curved::max_centroid(o, &s.merged, vars, &mut s.brk, &mut s.cum, &gl[8]);
+            return curved::max_centroid(
+                o, &s.merged, vars, &mut s.brk, &mut s.cum, &gl[16], &gl[8],
+            );
         }
     } else {
         s.merged.clear();
@@ -283,8 +290,10 @@ fn quadrature(
         };
         let term = &o.terms[a.term as usize];
         let mut g = |x: f64| term.eval(x, 0.0, vars) - level;
+        let span = o.hi - o.lo;
         for w in s.brk.windows(2) {
-            crossings(&mut g, w[0], w[1], &mut s.cum);
+            let n = ((64.0 * (w[1] - w[0]) / span).ceil() as usize).max(4);
+            crossings(&mut g, w[0], w[1], n, &mut s.cum);
         }
     }
     if !s.cum.is_empty() {
@@ -318,8 +327,19 @@ fn quadrature(
     let fixed_m = (n + 3) / 2;
     let polynomial =
         o.all_pl && agg == SNorm::ProbabilisticSum && acts.iter().all(|a| pl::act_keeps_pl(a.act));
+    // Smooth S-norms of activations that are smooth between the breakpoints
+    // (every clipping point is one) give a smooth integrand; the others
+    // (BSUM, NSUM, DSUM, NMAX) switch where the arguments reach a sum of 1 or
+    // zero, which are not breakpoints, so the adaptive rule always splits first.
+    let smooth = acts.len() == 1
+        || matches!(
+            agg,
+            SNorm::ProbabilisticSum | SNorm::EinsteinSum | SNorm::HamacherSum | SNorm::UnboundedSum
+        );
     let quad = if polynomial && fixed_m < gl.len() {
         Quad::Fixed(&gl[fixed_m])
+    } else if smooth {
+        Quad::Smooth(&gl[16], &gl[8])
     } else {
         Quad::Adaptive(&gl[8])
     };
@@ -333,34 +353,53 @@ fn quadrature(
     }
 }
 
-/// Pushes the sign changes of `g` on `[a, b]` (32 samples, then bisection).
-fn crossings(g: &mut dyn FnMut(f64) -> f64, a: f64, b: f64, out: &mut Vec<f64>) {
-    const S: usize = 32;
-    let dx = (b - a) / S as f64;
+/// Pushes the sign changes of `g` on `[a, b]`: `n` samples, a sample
+/// interval halved (up to 8 times) when `g` changes there by more than its
+/// distance from zero at both ends (two crossings may hide in it), then
+/// bisection to full precision.
+fn crossings(g: &mut dyn FnMut(f64) -> f64, a: f64, b: f64, n: usize, out: &mut Vec<f64>) {
+    let dx = (b - a) / n as f64;
     let mut x0 = a;
     let mut g0 = g(a);
-    for k in 1..=S {
-        let x1 = if k == S { b } else { a + k as f64 * dx };
+    for k in 1..=n {
+        let x1 = if k == n { b } else { a + k as f64 * dx };
         let g1 = g(x1);
-        if g0 * g1 < 0.0 {
-            let (mut lo, mut hi, mut glo) = (x0, x1, g0);
-            for _ in 0..100 {
-                let m = 0.5 * (lo + hi);
-                if m <= lo || m >= hi {
-                    break;
-                }
-                let gm = g(m);
-                if (gm < 0.0) == (glo < 0.0) {
-                    lo = m;
-                    glo = gm;
-                } else {
-                    hi = m;
-                }
-            }
-            out.push(0.5 * (lo + hi));
-        }
+        crossings_between(g, x0, g0, x1, g1, 8, out);
         x0 = x1;
         g0 = g1;
+    }
+}
+
+fn crossings_between(
+    g: &mut dyn FnMut(f64) -> f64,
+    x0: f64,
+    g0: f64,
+    x1: f64,
+    g1: f64,
+    refine: u32,
+    out: &mut Vec<f64>,
+) {
+    if g0 * g1 < 0.0 {
+        let (mut lo, mut hi, mut glo) = (x0, x1, g0);
+        for _ in 0..100 {
+            let m = 0.5 * (lo + hi);
+            if m <= lo || m >= hi {
+                break;
+            }
+            let gm = g(m);
+            if (gm < 0.0) == (glo < 0.0) {
+                lo = m;
+                glo = gm;
+            } else {
+                hi = m;
+            }
+        }
+        out.push(0.5 * (lo + hi));
+    } else if refine > 0 && g0 * g1 > 0.0 && g0.abs().min(g1.abs()) < (g1 - g0).abs() {
+        let xm = 0.5 * (x0 + x1);
+        let gm = g(xm);
+        crossings_between(g, x0, g0, xm, gm, refine - 1, out);
+        crossings_between(g, xm, gm, x1, g1, refine - 1, out);
     }
 }
 

@@ -97,9 +97,14 @@ pub(crate) enum Quad<'r> {
     /// Adaptive bisection with the given 8-point rule, always splitting a few
     /// times first (for integrands whose kinks are not all breakpoints).
     Adaptive(&'r [(f64, f64)]),
-    /// Adaptive bisection for an integrand known to be smooth on the interval.
-    Smooth(&'r [(f64, f64)]),
+    /// For an integrand known to be smooth on the interval: the first rule
+    /// (16 nodes) checked against the second (8 nodes) on the same interval,
+    /// bisecting until they agree.
+    Smooth(&'r [(f64, f64)], &'r [(f64, f64)]),
 }
+
+/// A Gauss–Legendre rule on [-1, 1]: `(node, weight)` pairs.
+pub(crate) type GaussRule<'r> = &'r [(f64, f64)];
 
 const REL_TOL: f64 = 1e-12;
 const MAX_DEPTH: u32 = 40;
@@ -148,6 +153,34 @@ fn adapt_from(
     (l.0 + r.0, l.1 + r.1)
 }
 
+/// Embedded pair: accept the high-order estimate where the low-order one
+/// agrees with it, else bisect.
+#[allow(clippy::too_many_arguments)]
+fn smooth(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    tol: f64,
+    xscale: f64,
+    hi: &[(f64, f64)],
+    lo: &[(f64, f64)],
+    depth: u32,
+) -> (f64, f64) {
+    let h = rule_integrate(f, a, b, hi);
+    let l = rule_integrate(f, a, b, lo);
+    let m = 0.5 * (a + b);
+    if depth == 0
+        || m <= a
+        || m >= b
+        || ((h.0 - l.0).abs() <= tol && (h.1 - l.1).abs() <= tol * xscale)
+    {
+        return h;
+    }
+    let p = smooth(f, a, m, 0.5 * tol, xscale, hi, lo, depth - 1);
+    let q = smooth(f, m, b, 0.5 * tol, xscale, hi, lo, depth - 1);
+    (p.0 + q.0, p.1 + q.1)
+}
+
 /// `(∫f, ∫x·f)` on `[a, b]`; `scale` is an estimate of `∫|f|` over the whole
 /// domain, which sets the absolute tolerance of the adaptive rule.
 pub(crate) fn integrate(
@@ -168,10 +201,9 @@ pub(crate) fn integrate(
             let tol = (REL_TOL * scale).max(1e-300);
             adapt(f, a, b, whole, tol, xscale, rule, MAX_DEPTH)
         }
-        Quad::Smooth(rule) => {
-            let whole = rule_integrate(f, a, b, rule);
+        Quad::Smooth(hi, lo) => {
             let tol = (REL_TOL * scale).max(1e-300);
-            adapt_from(f, a, b, whole, tol, xscale, rule, MAX_DEPTH, 0)
+            smooth(f, a, b, tol, xscale, hi, lo, MAX_DEPTH)
         }
     }
 }
@@ -190,7 +222,7 @@ impl Generic<'_> {
         let mut s = 0.0;
         let lo = self.brk[0];
         let hi = self.brk[self.brk.len() - 1];
-        let n = 64;
+        let n = 16;
         let dx = (hi - lo) / n as f64;
         for i in 0..n {
             s += f(lo + (i as f64 + 0.5) * dx).abs() * dx;

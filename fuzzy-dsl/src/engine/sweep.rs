@@ -18,15 +18,23 @@ use crate::model::Activation;
 pub(crate) struct Grid {
     /// Sorted distinct knots of every term, including the range ends.
     pub u: Vec<f64>,
-    /// `vr[k * n + t]`: term `t`'s right limit at `u[k]`.
-    pub vr: Vec<f64>,
-    /// `vl[k * n + t]`: term `t`'s left limit at `u[k]`.
-    pub vl: Vec<f64>,
-    /// Interval `k` holds the terms `nz[nz_off[k]..nz_off[k + 1]]`.
-    pub nz_off: Vec<u32>,
-    pub nz: Vec<u32>,
+    /// Interval `k` (from `u[k]` to `u[k + 1]`) holds the terms that are not
+    /// zero on it, `cells[cell_off[k]..cell_off[k + 1]]`.
+    cells: Vec<Cell>,
+    cell_off: Vec<u32>,
+    /// `span[t]`: the intervals `first..end` outside which term `t` is zero.
+    span: Vec<(u32, u32)>,
     /// Output points needed in the worst case.
     pub cap: usize,
+}
+
+/// A term on one elementary interval: its right limit at the left end and
+/// its left limit at the right end (it is linear in between).
+#[derive(Debug, Clone, Copy)]
+struct Cell {
+    term: u32,
+    a0: f64,
+    a1: f64,
 }
 
 impl Grid {
@@ -40,36 +48,54 @@ impl Grid {
         if u.len() < 2 || u.len().saturating_mul(n) > 1 << 22 {
             return None;
         }
-        let mut vr = vec![0.0; u.len() * n];
-        let mut vl = vec![0.0; u.len() * n];
-        for (t, p) in pl.iter().enumerate() {
-            for (k, &x) in u.iter().enumerate() {
-                vr[k * n + t] = super::membership::knots_right(p, x);
-                vl[k * n + t] = super::membership::knots_left(p, x);
-            }
-        }
-        let mut nz_off = vec![0u32];
-        let mut nz = Vec::new();
+        let mut cells = Vec::new();
+        let mut cell_off = vec![0u32];
+        let mut span = vec![(u32::MAX, 0u32); n];
         let mut cap = 8usize;
         for k in 0..u.len() - 1 {
-            let before = nz.len();
-            for t in 0..n {
-                if vr[k * n + t] != 0.0 || vl[(k + 1) * n + t] != 0.0 {
-                    nz.push(t as u32);
+            let before = cells.len();
+            for (t, p) in pl.iter().enumerate() {
+                let a0 = super::membership::knots_right(p, u[k]);
+                let a1 = super::membership::knots_left(p, u[k + 1]);
+                if a0 != 0.0 || a1 != 0.0 {
+                    cells.push(Cell {
+                        term: t as u32,
+                        a0,
+                        a1,
+                    });
+                    span[t].0 = span[t].0.min(k as u32);
+                    span[t].1 = k as u32 + 1;
                 }
             }
-            let m = 3 * (nz.len() - before) + 2;
+            let m = 3 * (cells.len() - before) + 2;
             cap = cap.saturating_add(m * m);
-            nz_off.push(nz.len() as u32);
+            cell_off.push(cells.len() as u32);
+        }
+        for sp in &mut span {
+            if sp.0 == u32::MAX {
+                *sp = (0, 0);
+            }
         }
         Some(Grid {
             u,
-            vr,
-            vl,
-            nz_off,
-            nz,
+            cells,
+            cell_off,
+            span,
             cap: cap.min(1 << 22),
         })
+    }
+
+    /// The intervals `first..end` outside which every term with a positive
+    /// degree in `deg` (indexed `off + term` for each offset) is zero.
+    fn active_span(&self, offs: &[usize], deg: &[f64]) -> (usize, usize) {
+        let (mut first, mut end) = (usize::MAX, 0);
+        for (t, &(a, b)) in self.span.iter().enumerate() {
+            if a < b && offs.iter().any(|&off| deg[off + t] > 0.0) {
+                first = first.min(a as usize);
+                end = end.max(b as usize);
+            }
+        }
+        (first, end)
     }
 }
 
@@ -136,58 +162,122 @@ impl Piece {
     }
 }
 
-#[inline]
-fn push(out: &mut Vec<Pt>, x: f64, y: f64) {
-    if let Some(&(lx, ly)) = out.last() {
-        if lx == x && ly == y {
-            return;
-        }
+/// Where the envelope's points go, left to right.
+pub(crate) trait Sink {
+    /// Starts a new aggregate.
+    fn clear(&mut self);
+    /// The aggregate passes through `(x, y)`.
+    fn point(&mut self, x: f64, y: f64);
+    /// The aggregate is zero on `[x0, x1]`.
+    fn zero(&mut self, x0: f64, x1: f64) {
+        self.point(x0, 0.0);
+        self.point(x1, 0.0);
     }
-    out.push((x, y));
 }
 
-/// Builds the aggregate `max_i ACT_i(μ_{t_i}, w_i)` into `out`.
+/// The aggregate as a point list (repeated points are dropped).
+impl Sink for Vec<Pt> {
+    fn clear(&mut self) {
+        Vec::clear(self);
+    }
+
+    #[inline]
+    fn point(&mut self, x: f64, y: f64) {
+        if let Some(&(lx, ly)) = self.last() {
+            if lx == x && ly == y {
+                return;
+            }
+        }
+        self.push((x, y));
+    }
+}
+
+/// The area `∫μ` and moment `∫x·μ` of the aggregate, summed segment by
+/// segment as it is swept: the same sums, in the same order, as
+/// [`super::pl::area_moment`] of the point list, without building it.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct AreaMoment {
+    last: Option<Pt>,
+    /// `∫μ` so far.
+    pub area: f64,
+    /// `∫x·μ` so far.
+    pub moment: f64,
+}
+
+impl Sink for AreaMoment {
+    fn clear(&mut self) {
+        *self = AreaMoment::default();
+    }
+
+    #[inline]
+    fn point(&mut self, x1: f64, y1: f64) {
+        if let Some((x0, y0)) = self.last {
+            let h = x1 - x0;
+            if h > 0.0 {
+                self.area += 0.5 * h * (y0 + y1);
+                self.moment += h / 6.0 * (x0 * (2.0 * y0 + y1) + x1 * (y0 + 2.0 * y1));
+            }
+        }
+        self.last = Some((x1, y1));
+    }
+
+    #[inline]
+    fn zero(&mut self, x0: f64, x1: f64) {
+        // A zero stretch adds nothing; only a jump down to it at x0 matters
+        // for the next segment, which starts at (x1, 0).
+        self.point(x0, 0.0);
+        self.last = Some((x1, 0.0));
+    }
+}
+
+/// Builds the aggregate `max_i ACT_i(μ_{t_i}, w_i)` into `out`, sweeping
+/// only the intervals where some activated term is not zero.
 ///
 /// `deg[kind_off + t]` is the merged degree of term `t` under the operator
 /// `kinds[i]` at offset `offs[i]` (0 when that term did not fire with it).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn envelope(
-    n: usize,
     g: &Grid,
     kinds: &[Activation],
     offs: &[usize],
     deg: &[f64],
     pieces: &mut Vec<Piece>,
     ts: &mut Vec<f64>,
-    out: &mut Vec<Pt>,
+    out: &mut impl Sink,
 ) {
     out.clear();
-    for k in 0..g.u.len() - 1 {
+    let last = g.u.len() - 1;
+    let (first, end) = g.active_span(offs, deg);
+    if first >= end {
+        out.zero(g.u[0], g.u[last]);
+        return;
+    }
+    if first > 0 {
+        out.zero(g.u[0], g.u[first]);
+    }
+    for k in first..end {
         let (x0, x1) = (g.u[k], g.u[k + 1]);
         let dx = x1 - x0;
         pieces.clear();
-        let (r0, r1) = (k * n, (k + 1) * n);
-        for &t in &g.nz[g.nz_off[k] as usize..g.nz_off[k + 1] as usize] {
-            let t = t as usize;
+        for c in &g.cells[g.cell_off[k] as usize..g.cell_off[k + 1] as usize] {
             for (&kind, &off) in kinds.iter().zip(offs) {
-                let w = deg[off + t];
+                let w = deg[off + c.term as usize];
                 if w > 0.0 {
-                    pieces.push(Piece::new(g.vr[r0 + t], g.vl[r1 + t], w, kind));
+                    pieces.push(Piece::new(c.a0, c.a1, w, kind));
                 }
             }
         }
         match pieces.len() {
             0 => {
-                push(out, x0, 0.0);
-                push(out, x1, 0.0);
+                out.zero(x0, x1);
             }
             1 => {
                 let p = pieces[0];
-                push(out, x0, p.v0);
+                out.point(x0, p.v0);
                 if p.tk < 1.0 {
-                    push(out, x0 + p.tk * dx, p.vk);
+                    out.point(x0 + p.tk * dx, p.vk);
                 }
-                push(out, x1, p.v1);
+                out.point(x1, p.v1);
             }
             2 => {
                 let (p, q) = (pieces[0], pieces[1]);
@@ -224,24 +314,27 @@ pub(crate) fn envelope(
             }
         }
     }
+    if end < last {
+        out.zero(g.u[end], g.u[last]);
+    }
 }
 
 /// The upper envelope of two pieces that are linear on `[tu, tv]`.
 #[inline]
-fn pair_envelope(p: &Piece, q: &Piece, tu: f64, tv: f64, x0: f64, dx: f64, out: &mut Vec<Pt>) {
+fn pair_envelope(p: &Piece, q: &Piece, tu: f64, tv: f64, x0: f64, dx: f64, out: &mut impl Sink) {
     let (pl, pr) = (p.at(tu), p.at(tv));
     let (ql, qr) = (q.at(tu), q.at(tv));
-    push(out, x0 + tu * dx, pl.max(ql));
+    out.point(x0 + tu * dx, pl.max(ql));
     let (dl, dr) = (pl - ql, pr - qr);
     if dl * dr < 0.0 {
         let s = dl / (dl - dr);
-        push(out, x0 + (tu + (tv - tu) * s) * dx, pl + (pr - pl) * s);
+        out.point(x0 + (tu + (tv - tu) * s) * dx, pl + (pr - pl) * s);
     }
-    push(out, x0 + tv * dx, pr.max(qr));
+    out.point(x0 + tv * dx, pr.max(qr));
 }
 
 /// The upper envelope of the (linear on `[tu, tv]`) pieces, pushed as points.
-fn upper_envelope(pieces: &[Piece], tu: f64, tv: f64, x0: f64, dx: f64, out: &mut Vec<Pt>) {
+fn upper_envelope(pieces: &[Piece], tu: f64, tv: f64, x0: f64, dx: f64, out: &mut impl Sink) {
     let ends = |p: &Piece| (p.at(tu), p.at(tv));
     // Start on the highest line at tu (ties: the one that ends higher).
     let mut cur = 0;
@@ -254,7 +347,7 @@ fn upper_envelope(pieces: &[Piece], tu: f64, tv: f64, x0: f64, dx: f64, out: &mu
             cr = r;
         }
     }
-    push(out, x0 + tu * dx, cl);
+    out.point(x0 + tu * dx, cl);
     // s: position in [0, 1] along [tu, tv] reached so far.
     let mut s = 0.0;
     loop {
@@ -279,12 +372,12 @@ fn upper_envelope(pieces: &[Piece], tu: f64, tv: f64, x0: f64, dx: f64, out: &mu
             break;
         }
         let y = cl + (cr - cl) * best;
-        push(out, x0 + (tu + (tv - tu) * best) * dx, y);
+        out.point(x0 + (tu + (tv - tu) * best) * dx, y);
         s = best;
         cur = next;
         let (l, r) = ends(&pieces[cur]);
         cl = l;
         cr = r;
     }
-    push(out, x0 + tv * dx, cr);
+    out.point(x0 + tv * dx, cr);
 }

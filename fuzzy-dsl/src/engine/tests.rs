@@ -468,42 +468,48 @@ fn sweep_and_pairwise_merge_agree() {
                 end: 6.5,
             },
         ),
+        tri("e", 8.0, 9.0, 9.5),
     ];
-    for method in [
-        DefuzzMethod::Cog,
-        DefuzzMethod::Coa,
-        DefuzzMethod::Lm,
-        DefuzzMethod::Rm,
-        DefuzzMethod::Mm,
-    ] {
-        for act in [Activation::Min, Activation::Prod] {
-            let mut rb = block(vec![
-                rule(is("x", "lo"), vec![then("y", "a"), then("y", "c")]),
-                rule(is("x", "hi"), vec![then("y", "b"), then("y", "d")]),
-            ]);
-            rb.act = Some(act);
-            let f = fb(
-                vec![
-                    input(
-                        "x",
-                        (0.0, 10.0),
-                        vec![tri("lo", -10.0, 0.0, 10.0), tri("hi", 0.0, 10.0, 20.0)],
-                    ),
-                    output("y", (0.0, 10.0), terms.clone(), method, nan_default()),
-                ],
-                vec![rb],
-            );
-            let mut fast = Engine::compile(&f, &EngineOptions::default()).unwrap();
-            assert!(fast.outs[0].grid.is_some());
-            let mut slow = fast.clone();
-            slow.outs[0].grid = None;
-            for i in 0..=20 {
-                let x = i as f64 * 0.5;
-                let (a, b) = (eval1(&mut fast, x), eval1(&mut slow, x));
-                assert!(
-                    (a - b).abs() < 1e-12,
-                    "{method:?} {act:?} x={x}: {a} vs {b}"
+    // All terms fired, or two with zero stretches before, between and after
+    // them (the sweep skips the intervals outside the active terms).
+    let fired = [[("a", "c"), ("b", "d")], [("a", "a"), ("e", "e")]];
+    for ((t1, t2), (t3, t4)) in fired.map(|[p, q]| (p, q)) {
+        for method in [
+            DefuzzMethod::Cog,
+            DefuzzMethod::Coa,
+            DefuzzMethod::Lm,
+            DefuzzMethod::Rm,
+            DefuzzMethod::Mm,
+        ] {
+            for act in [Activation::Min, Activation::Prod] {
+                let mut rb = block(vec![
+                    rule(is("x", "lo"), vec![then("y", t1), then("y", t2)]),
+                    rule(is("x", "hi"), vec![then("y", t3), then("y", t4)]),
+                ]);
+                rb.act = Some(act);
+                let f = fb(
+                    vec![
+                        input(
+                            "x",
+                            (0.0, 10.0),
+                            vec![tri("lo", -10.0, 0.0, 10.0), tri("hi", 0.0, 10.0, 20.0)],
+                        ),
+                        output("y", (0.0, 10.0), terms.clone(), method, nan_default()),
+                    ],
+                    vec![rb],
                 );
+                let mut fast = Engine::compile(&f, &EngineOptions::default()).unwrap();
+                assert!(fast.outs[0].grid.is_some());
+                let mut slow = fast.clone();
+                slow.outs[0].grid = None;
+                for i in 0..=20 {
+                    let x = i as f64 * 0.5;
+                    let (a, b) = (eval1(&mut fast, x), eval1(&mut slow, x));
+                    assert!(
+                        (a - b).abs() < 1e-12,
+                        "{method:?} {act:?} {t1}/{t3} x={x}: {a} vs {b}"
+                    );
+                }
             }
         }
     }

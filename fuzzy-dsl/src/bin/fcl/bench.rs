@@ -37,6 +37,12 @@ pub struct Args {
     /// Seed of the random rows.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Evaluate exactly N passes over the rows, without warm-up, instead of
+    /// timing for --seconds (for instruction counts under
+    /// `valgrind --tool=callgrind`, which do not depend on the machine's load).
+    #[arg(long, value_name = "N", conflicts_with = "seconds",
+          value_parser = clap::value_parser!(u64).range(1..))]
+    passes: Option<u64>,
 }
 
 /// Runs the command.
@@ -88,7 +94,7 @@ fn bench(args: &Args) -> Result<String, String> {
     let mut outputs = vec![0.0; engine.output_names().len()];
     // Evaluate whole passes over the table, at least this many evaluations
     // between clock reads so that reading the clock costs nothing measurable.
-    let batch = n_rows.max(1).max(1024 / n_rows.max(1));
+    let batch = n_rows.max(1024);
     let pass = |engine: &mut fuzzy_dsl::Engine, outputs: &mut [f64]| {
         let mut done = 0;
         while done < batch {
@@ -106,19 +112,27 @@ fn bench(args: &Args) -> Result<String, String> {
         done as u64
     };
 
-    let warm_up = Duration::from_secs_f64((args.seconds * 0.1).min(0.5));
-    let start = Instant::now();
-    while start.elapsed() < warm_up {
-        pass(&mut engine, &mut outputs);
-    }
-    let budget = Duration::from_secs_f64(args.seconds);
     let mut evaluations = 0u64;
-    let start = Instant::now();
-    let elapsed = loop {
-        evaluations += pass(&mut engine, &mut outputs);
-        let t = start.elapsed();
-        if t >= budget {
-            break t;
+    let elapsed = if let Some(passes) = args.passes {
+        let start = Instant::now();
+        for _ in 0..passes {
+            evaluations += pass(&mut engine, &mut outputs);
+        }
+        start.elapsed()
+    } else {
+        let warm_up = Duration::from_secs_f64((args.seconds * 0.1).min(0.5));
+        let start = Instant::now();
+        while start.elapsed() < warm_up {
+            pass(&mut engine, &mut outputs);
+        }
+        let budget = Duration::from_secs_f64(args.seconds);
+        let start = Instant::now();
+        loop {
+            evaluations += pass(&mut engine, &mut outputs);
+            let t = start.elapsed();
+            if t >= budget {
+                break t;
+            }
         }
     };
     let secs = elapsed.as_secs_f64();

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Counts the instructions of one `Engine::evaluate` call with callgrind, which
+# counts instructions rather than seconds: the numbers repeat run after run,
+# whatever else the machine is doing. Use it to compare two builds of the
+# engine (before/after a change) where timing on a noisy machine cannot.
+#
+#   bench/instructions.sh [FILE.fcl ...]
+#
+# Without arguments: the files of bench/vs_fuzzylite.sh. Environment: FCL (the
+# fcl binary, default: built in release), OTHER (a second fcl binary: adds a
+# column of its counts and the ratio OTHER / FCL), PASSES (passes over the
+# 1000 random rows, default 3), RESOLUTION (pass --resolution N).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PASSES=${PASSES:-3}
+EXAMPLES=/usr/share/doc/fuzzylite/examples
+
+if ! command -v valgrind >/dev/null 2>&1; then
+  echo "instructions.sh: valgrind is not installed; run \`bash scripts/setup.sh\`" >&2
+  exit 1
+fi
+if [ -z "${FCL:-}" ]; then
+  cargo build --quiet --release -p fuzzy-dsl --bin fcl
+  target_dir=$(cargo metadata --format-version 1 --no-deps |
+    sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')
+  FCL="$target_dir/release/fcl"
+fi
+if [ $# -gt 0 ]; then
+  files=("$@")
+else
+  files=(bench/robot5.fcl)
+  while IFS= read -r f; do files+=("$f"); done < <(find "$EXAMPLES/mamdani" -name '*.fcl' | sort)
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Prints instructions per evaluation of binary $1 on file $2.
+per_eval() {
+  local extra=()
+  if [ -n "${RESOLUTION:-}" ]; then extra=(--resolution "$RESOLUTION"); fi
+  valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" \
+    --toggle-collect='fuzzy_dsl::engine::Engine::evaluate' \
+    "$1" bench "$2" --passes "$PASSES" --rows 1000 "${extra[@]}" >"$work/bench.out" 2>"$work/vg.log" || {
+    cat "$work/vg.log" >&2
+    return 1
+  }
+  local evals ir
+  evals=$(sed -n 's/^evaluations: \([0-9]*\) .*/\1/p' "$work/bench.out")
+  ir=$(sed -n 's/^summary: //p' "$work/cg.out")
+  awk -v ir="$ir" -v n="$evals" 'BEGIN { printf "%.0f\n", ir / n }'
+}
+
+if [ -n "${OTHER:-}" ]; then
+  printf '%-28s %14s %14s %8s\n' file 'fcl instr' 'other instr' 'other/fcl'
+else
+  printf '%-28s %14s\n' file 'fcl instr'
+fi
+for f in "${files[@]}"; do
+  name=$(basename "$f" .fcl)
+  a=$(per_eval "$FCL" "$f")
+  if [ -n "${OTHER:-}" ]; then
+    b=$(per_eval "$OTHER" "$f")
+    printf '%-28s %14s %14s %8.2f\n' "$name" "$a" "$b" "$(awk -v a="$a" -v b="$b" 'BEGIN { print b / a }')"
+  else
+    printf '%-28s %14s\n' "$name" "$a"
+  fi
+done
+echo "instructions per Engine::evaluate call (callgrind), $PASSES passes over 1000 random rows"
