@@ -1,8 +1,13 @@
 //! Parsing speed on a generated 10,000-rule file (IEC style and fuzzylite style).
 //!
-//! `cargo bench -p fuzzy-dsl --bench parse` prints the throughput in MiB/s (wall
-//! clock, so run it on an otherwise idle machine). The model is dropped outside
-//! the timed part: freeing it is not parsing.
+//! `cargo bench -p fuzzy-dsl --bench parse` prints the throughput in MiB/s of the
+//! generated source (wall clock, so run it on an otherwise idle machine; the
+//! `_cpu_time` group counts only the benchmark thread's CPU time). `parse` is
+//! [`fuzzy_dsl::parse::parse`], text to the typed model with spans;
+//! `parse_and_validate` is [`fuzzy_dsl::load`], what `fcl check` runs. The model
+//! is dropped outside the timed part: freeing it is not parsing. To compare two
+//! builds on a busy machine, save a baseline with the first (`-- --save-baseline
+//! before`) and run the second with `-- --baseline before`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use std::fmt::Write as _;

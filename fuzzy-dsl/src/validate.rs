@@ -12,11 +12,38 @@ use crate::model::{
     VarKind, Variable,
 };
 use std::collections::{HashMap, HashSet};
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// FNV-1a: the keys are short names from the file, and SipHash's resistance to
+/// chosen collisions buys nothing here (it was a quarter of validation time on
+/// a 10,000-rule file).
+struct Fnv(u64);
+
+impl Default for Fnv {
+    fn default() -> Self {
+        Fnv(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Hasher for Fnv {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+type Map<K, V> = HashMap<K, V, BuildHasherDefault<Fnv>>;
+type Set<K> = HashSet<K, BuildHasherDefault<Fnv>>;
 
 /// Every semantic error and warning in `file`, in source order.
 pub fn validate(file: &FclFile) -> Vec<Diagnostic> {
     let mut out = Vec::new();
-    let mut names: HashSet<&str> = HashSet::new();
+    let mut names: Set<&str> = Set::default();
     for fb in &file.blocks {
         if !fb.name.is_empty() && !names.insert(fb.name.as_str()) {
             out.push(Diagnostic::error(
@@ -138,7 +165,7 @@ fn core(t: &Term) -> Option<(f64, f64)> {
 }
 
 fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
-    let mut vars: HashMap<&str, &Variable> = HashMap::new();
+    let mut vars: Map<&str, &Variable> = Map::default();
     for v in &fb.variables {
         if vars.contains_key(v.name.as_str()) {
             out.push(Diagnostic::error(
@@ -150,14 +177,14 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
         }
     }
     let inputs = fb.inputs().count();
-    let mut used_terms: HashSet<(&str, &str)> = HashSet::new();
-    let mut used_vars: HashSet<&str> = HashSet::new();
-    let mut concluded: HashSet<&str> = HashSet::new();
+    let mut used_terms: Set<(&str, &str)> = Set::default();
+    let mut used_vars: Set<&str> = Set::default();
+    let mut concluded: Set<&str> = Set::default();
     for v in &fb.variables {
         variable(v, &vars, inputs, &mut used_vars, out);
     }
 
-    let mut rb_names: HashSet<&str> = HashSet::new();
+    let mut rb_names: Set<&str> = Set::default();
     for rb in &fb.rule_blocks {
         if !rb.name.is_empty() && !rb_names.insert(rb.name.as_str()) {
             out.push(Diagnostic::error(
@@ -188,7 +215,7 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
                 ));
             }
         }
-        let mut labels: HashSet<&str> = HashSet::new();
+        let mut labels: Set<&str> = Set::default();
         for rule in &rb.rules {
             let what = rule_name(rule);
             if let Some(l) = &rule.label {
@@ -276,7 +303,7 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
 }
 
 /// Unused-term warnings only make sense for a variable the rules talk about.
-fn used_or_concluded(v: &Variable, used: &HashSet<&str>, concluded: &HashSet<&str>) -> bool {
+fn used_or_concluded(v: &Variable, used: &Set<&str>, concluded: &Set<&str>) -> bool {
     used.contains(v.name.as_str()) || concluded.contains(v.name.as_str())
 }
 
@@ -306,9 +333,9 @@ fn weight(w: f64, what: &str, span: Span, out: &mut Vec<Diagnostic>) {
 
 fn antecedent<'m>(
     a: &'m Antecedent,
-    vars: &HashMap<&str, &'m Variable>,
-    used_terms: &mut HashSet<(&'m str, &'m str)>,
-    used_vars: &mut HashSet<&'m str>,
+    vars: &Map<&str, &'m Variable>,
+    used_terms: &mut Set<(&'m str, &'m str)>,
+    used_vars: &mut Set<&'m str>,
     out: &mut Vec<Diagnostic>,
 ) {
     match a {
@@ -337,7 +364,7 @@ fn antecedent<'m>(
     }
 }
 
-fn undefined_variable(name: &str, span: Span, vars: &HashMap<&str, &Variable>) -> Diagnostic {
+fn undefined_variable(name: &str, span: Span, vars: &Map<&str, &Variable>) -> Diagnostic {
     let mut known: Vec<&str> = vars.keys().copied().collect();
     known.sort_unstable();
     let hint = crate::parse::did_you_mean(name, &known);
@@ -357,9 +384,9 @@ fn undefined_term(v: &Variable, term: &str, span: Span) -> Diagnostic {
 
 fn variable<'m>(
     v: &'m Variable,
-    vars: &HashMap<&str, &'m Variable>,
+    vars: &Map<&str, &'m Variable>,
     inputs: usize,
-    used_vars: &mut HashSet<&'m str>,
+    used_vars: &mut Set<&'m str>,
     out: &mut Vec<Diagnostic>,
 ) {
     let range_span = v.range_span.unwrap_or(v.span);
@@ -381,7 +408,7 @@ fn variable<'m>(
             ));
         }
     }
-    let mut seen: HashSet<&str> = HashSet::new();
+    let mut seen: Set<&str> = Set::default();
     for t in &v.terms {
         if !seen.insert(t.name.as_str()) {
             out.push(Diagnostic::error(
@@ -471,8 +498,8 @@ fn unbounded(v: &Variable, out: &mut Vec<Diagnostic>) {
 fn function_vars<'m>(
     e: &FnExpr,
     t: &Term,
-    vars: &HashMap<&str, &'m Variable>,
-    used_vars: &mut HashSet<&'m str>,
+    vars: &Map<&str, &'m Variable>,
+    used_vars: &mut Set<&'m str>,
     out: &mut Vec<Diagnostic>,
 ) {
     match e {

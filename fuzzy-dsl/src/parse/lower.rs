@@ -747,35 +747,17 @@ impl Lower {
                 _ => {}
             }
         }
-        // A lone WITH after the last conclusion weighs the whole rule (jFuzzyLogic,
-        // fuzzylite); WITH after earlier conclusions makes every WITH per conclusion (IEC).
-        let mut weight = None;
-        let per_conclusion = conclusions
-            .iter()
-            .rev()
-            .skip(1)
-            .any(|k: &Conclusion| k.weight.is_some());
-        if !per_conclusion {
-            if let Some(last) = conclusions.last_mut() {
-                weight = last.weight.take();
-            }
-        }
-        Rule {
-            label,
-            span,
-            antecedent: antecedent.unwrap_or_else(|| {
-                Antecedent::Is(Proposition {
-                    var: String::new(),
-                    var_span: span,
-                    negated: false,
-                    hedges: Vec::new(),
-                    term: String::new(),
-                    term_span: span,
-                })
-            }),
-            conclusions,
-            weight,
-        }
+        let antecedent = antecedent.unwrap_or_else(|| {
+            Antecedent::Is(Proposition {
+                var: String::new(),
+                var_span: span,
+                negated: false,
+                hedges: Vec::new(),
+                term: String::new(),
+                term_span: span,
+            })
+        });
+        make_rule(label, span, antecedent, conclusions)
     }
 
     fn condition(&mut self, p: P) -> Option<Antecedent> {
@@ -951,6 +933,35 @@ impl Lower {
             self.err(msg, s);
         }
         found
+    }
+}
+
+/// A rule from its parts. A lone WITH after the last conclusion weighs the whole
+/// rule (jFuzzyLogic, fuzzylite); WITH after earlier conclusions makes every WITH
+/// per conclusion (IEC).
+pub(crate) fn make_rule(
+    label: Option<String>,
+    span: Span,
+    antecedent: Antecedent,
+    mut conclusions: Vec<Conclusion>,
+) -> Rule {
+    let mut weight = None;
+    let per_conclusion = conclusions
+        .iter()
+        .rev()
+        .skip(1)
+        .any(|k: &Conclusion| k.weight.is_some());
+    if !per_conclusion {
+        if let Some(last) = conclusions.last_mut() {
+            weight = last.weight.take();
+        }
+    }
+    Rule {
+        label,
+        span,
+        antecedent,
+        conclusions,
+        weight,
     }
 }
 

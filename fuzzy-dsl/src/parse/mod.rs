@@ -1,6 +1,14 @@
 //! FCL text → [`crate::model`]: the pest grammar in `fcl.pest` and the lowering.
 //!
-//! The file is read in chunks of about 16 KiB of whole statements (pest's token
+//! First the direct pass: plain `RULE` statements (most of a large rule base) are
+//! read by a small hand-written reader (`fast.rs`) that builds exactly what the
+//! grammar and the lowering would, and every other statement by the grammar, one
+//! at a time. It gives up on a file at the first statement that would need a
+//! diagnostic; that file is then read as follows, so that the diagnostics are the
+//! grammar's. (Parsing a generated 10,000-rule file went from about 10 to over
+//! 50 MiB/s: `cargo bench -p fuzzy-dsl --bench parse`.)
+//!
+//! Otherwise the file is read in chunks of about 16 KiB of whole statements (pest's token
 //! queue for a chunk stays in cache while it is lowered). A chunk that does not
 //! parse is read again one statement at a time: each failing statement yields one
 //! diagnostic, the parser skips to the next line that starts a statement and goes
@@ -10,6 +18,7 @@
 //! `file` rule of the grammar spells out the same block structure.
 
 mod assemble;
+mod fast;
 pub mod grammar;
 mod lower;
 mod names;
@@ -31,19 +40,40 @@ pub(crate) use names::did_you_mean;
 /// When the file has errors, the (partial) model is validated as well and the
 /// result holds every error found (syntax and semantic), in source order.
 pub fn parse(src: &str) -> Result<FclFile, Vec<Diagnostic>> {
-    parse_with(src, false)
+    parse_with(src, Pass::Direct)
 }
 
-/// `parse`, optionally going statement by statement from the start (tests use
-/// this to check that both passes build the same model).
-fn parse_with(src: &str, statementwise: bool) -> Result<FclFile, Vec<Diagnostic>> {
+/// How [`parse_with`] reads the statements (tests check that all three build
+/// the same model and report the same diagnostics).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Pass {
+    /// Plain rules read directly (`fast.rs`), other statements by the grammar one
+    /// at a time; at the first sign of trouble the file is read again `Chunked`.
+    Direct,
+    /// Runs of statements by the grammar, chunk by chunk, broken chunks `Statementwise`.
+    #[cfg_attr(not(test), allow(dead_code))]
+    Chunked,
+    /// One statement at a time by the grammar, with error recovery.
+    Statementwise,
+}
+
+/// `parse`, reading the statements as `pass` says.
+fn parse_with(src: &str, pass: Pass) -> Result<FclFile, Vec<Diagnostic>> {
     let trivia = trivia::scan(src);
     let mut diags: Vec<Diagnostic> = trivia.unclosed.iter().cloned().collect();
     let mut asm = Assembler::new(src);
 
     let mut fast_error = None;
-    if trivia.unclosed.is_none() && !statementwise {
-        if !chunked(src, &trivia, &mut asm, &mut diags) {
+    if trivia.unclosed.is_none() && pass != Pass::Statementwise {
+        let done = pass == Pass::Direct && {
+            let mut direct_asm = Assembler::new(src);
+            let ok = direct(src, &trivia, &mut direct_asm);
+            if ok {
+                asm = direct_asm;
+            }
+            ok
+        };
+        if !done && !chunked(src, &trivia, &mut asm, &mut diags) {
             fast_error = FclParser::parse(Rule::file, src).err();
         }
     } else {
@@ -98,6 +128,47 @@ fn parse_with(src: &str, statementwise: bool) -> Result<FclFile, Vec<Diagnostic>
 
 fn within(inner: Span, outer: Span) -> bool {
     outer.start <= inner.start && inner.end <= outer.end
+}
+
+/// The direct pass: plain rules by `fast::rule`, every other statement (and every
+/// rule it declines) by the grammar, one statement at a time, as in `recover`.
+/// Returns `false`, leaving `asm` to be thrown away, at anything that could make
+/// a diagnostic: a statement the grammar rejects, a misplaced declaration or a
+/// misspelt keyword, a lowering error. Such files are read again by `chunked`, so
+/// their diagnostics are exactly those of the grammar's passes.
+fn direct(src: &str, trivia: &Trivia, asm: &mut Assembler) -> bool {
+    let mut pos = trivia.skip(src, 0);
+    while pos < src.len() {
+        if let Some((rule, end)) = fast::rule(src, pos) {
+            asm.push(Stmt::Rule(rule));
+            pos = trivia.skip(src, end);
+            continue;
+        }
+        let in_var = asm.in_var_section();
+        if !in_var && unknown_word(src, pos).is_some() {
+            return false;
+        }
+        let limit = statement_limit(src, trivia, pos, in_var);
+        let Ok(mut pairs) = FclParser::parse(Rule::statement, &src[pos..limit]) else {
+            return false;
+        };
+        let Some(p) = pairs.next() else { return false };
+        let kind = p.clone().into_inner().next().map(|c| c.as_rule());
+        let end = pos + p.as_span().end();
+        // A rule without `;` ends where the grammar's look-ahead says; cut off at
+        // `limit`, it might not end there within the whole text.
+        let open_rule = kind == Some(Rule::rule_def) && !src[..end].ends_with(';');
+        if (kind == Some(Rule::var_decl) && !in_var) || open_rule || end <= pos {
+            return false;
+        }
+        let mut lower = Lower::new(pos);
+        lower.walk(p, asm);
+        if !lower.diags.is_empty() {
+            return false;
+        }
+        pos = trivia.skip(src, end);
+    }
+    true
 }
 
 /// Bytes of source per pest call in the fast pass: small enough that the token
@@ -455,29 +526,60 @@ mod tests {
         out
     }
 
+    /// Both results, spans included (model spans compare equal by design, so the
+    /// models are compared as their `Debug` text; diagnostics by message and span).
+    fn same_result(
+        name: &str,
+        a: &Result<FclFile, Vec<Diagnostic>>,
+        b: &Result<FclFile, Vec<Diagnostic>>,
+    ) {
+        match (a, b) {
+            (Ok(a), Ok(b)) => {
+                // `Debug` shows the spans, and a NaN weight equals itself there.
+                assert_eq!(format!("{a:?}"), format!("{b:?}"), "{name}");
+            }
+            (Err(a), Err(b)) => {
+                let da: Vec<_> = a
+                    .iter()
+                    .map(|d| (&d.message, d.span.start, d.span.end))
+                    .collect();
+                let db: Vec<_> = b
+                    .iter()
+                    .map(|d| (&d.message, d.span.start, d.span.end))
+                    .collect();
+                assert_eq!(da, db, "{name}");
+            }
+            _ => panic!("{name}: {a:?} vs {b:?}"),
+        }
+    }
+
+    /// The three passes on `src`: direct, chunked and statement-wise agree.
+    fn all_passes_agree(name: &str, src: &str) {
+        let direct = parse_with(src, Pass::Direct);
+        let chunked = parse_with(src, Pass::Chunked);
+        same_result(name, &direct, &chunked);
+        let stepwise = parse_with(src, Pass::Statementwise);
+        same_result(name, &chunked, &stepwise);
+    }
+
     #[test]
-    fn both_passes_build_the_same_model() {
+    fn all_passes_build_the_same_model() {
         let files = sources();
         assert!(files.len() >= 18, "no example files found");
         for (name, src) in files {
-            let whole = parse_with(&src, false);
-            let stepwise = parse_with(&src, true);
-            match (&whole, &stepwise) {
-                (Ok(a), Ok(b)) => {
-                    assert_eq!(a, b, "{name}");
-                    // Spans compare equal by design; check them for real.
-                    let sa = serde_json::to_string(a).expect("json");
-                    let sb = serde_json::to_string(b).expect("json");
-                    assert_eq!(sa, sb, "{name}");
-                }
-                (Err(a), Err(b)) => {
-                    let ma: Vec<&str> = a.iter().map(|d| d.message.as_str()).collect();
-                    let mb: Vec<&str> = b.iter().map(|d| d.message.as_str()).collect();
-                    assert_eq!(ma, mb, "{name}");
-                }
-                _ => panic!("{name}: {whole:?} vs {stepwise:?}"),
+            all_passes_agree(&name, &src);
+        }
+        let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/malformed");
+        let mut malformed = 0;
+        for e in std::fs::read_dir(&dir).expect("tests/malformed").flatten() {
+            let p = e.path();
+            if p.extension().is_some_and(|x| x == "fcl") {
+                let src = std::fs::read_to_string(&p).expect("readable");
+                all_passes_agree(&p.display().to_string(), &src);
+                malformed += 1;
             }
         }
+        assert!(malformed >= 40, "{malformed} malformed files");
     }
 
     /// A file several chunks long, with comments, multi-line rules and blocks that
@@ -517,8 +619,9 @@ mod tests {
     fn chunks_build_the_same_model_as_statements() {
         let src = big_file(800, &[]);
         assert!(src.len() > 6 * CHUNK, "{} bytes", src.len());
-        let a = parse_with(&src, false).expect("valid");
-        let b = parse_with(&src, true).expect("valid");
+        all_passes_agree("big_file", &src);
+        let a = parse_with(&src, Pass::Chunked).expect("valid");
+        let b = parse_with(&src, Pass::Statementwise).expect("valid");
         assert_eq!(
             serde_json::to_string(&a).expect("json"),
             serde_json::to_string(&b).expect("json")
@@ -535,8 +638,9 @@ mod tests {
 
         let broken = [3, 700, 1300, 2399];
         let src = big_file(800, &broken);
-        let a = parse_with(&src, false).expect_err("broken");
-        let b = parse_with(&src, true).expect_err("broken");
+        all_passes_agree("big_file broken", &src);
+        let a = parse_with(&src, Pass::Chunked).expect_err("broken");
+        let b = parse_with(&src, Pass::Statementwise).expect_err("broken");
         assert_eq!(a, b);
         assert_eq!(a.len(), broken.len(), "{a:#?}");
         assert!(
@@ -565,5 +669,172 @@ mod tests {
         );
         let texts: Vec<&str> = f.comments.iter().map(|c| c.text.as_str()).collect();
         assert_eq!(texts, ["(* a *)", "# fuzzylite comment"]);
+    }
+
+    mod differential {
+        //! Random rule text, mostly well-formed, with odd spellings, blanks,
+        //! comments, undefined names and bad weights: the direct pass (which reads
+        //! plain rules itself) must give what the grammar's passes give.
+
+        use super::*;
+        use proptest::prelude::*;
+        use proptest::sample::select;
+
+        const HEAD: &str = "FUNCTION_BLOCK p
+VAR_INPUT x : REAL; z : REAL; END_VAR
+VAR_OUTPUT y : REAL; w : REAL; END_VAR
+FUZZIFY x TERM lo := (0, 1) (1, 0); TERM hi := (0, 0) (1, 1); END_FUZZIFY
+FUZZIFY z TERM lo := TRIAN 0 0 1; TERM hi := TRIAN 0 1 1; END_FUZZIFY
+DEFUZZIFY y TERM lo := 0; TERM hi := 1; METHOD : COGS; END_DEFUZZIFY
+DEFUZZIFY w TERM lo := 0; TERM hi := 1; METHOD : COGS; END_DEFUZZIFY
+RULEBLOCK r
+AND : MIN;
+";
+
+        /// Mostly one of `common`, now and then one of `odd`.
+        fn pick(
+            common: &'static [&'static str],
+            odd: &'static [&'static str],
+        ) -> impl Strategy<Value = &'static str> + Clone {
+            prop_oneof![30 => select(common), 1 => select(odd)]
+        }
+
+        fn condition() -> impl Strategy<Value = String> {
+            let leaf = (
+                pick(&["x", "z", "y", "X"], &["q", "x\u{e9}", "NOT", "very"]),
+                pick(&["IS", "is", "Is"], &["ISNT", "IS IS"]),
+                pick(
+                    &[
+                        "",
+                        "",
+                        "",
+                        "NOT ",
+                        "not ",
+                        "very ",
+                        "NOT very ",
+                        "not not ",
+                        "somewhat extremely ",
+                        "seldom ",
+                    ],
+                    &["very\n", "any ", "very (", "NOT NOT "],
+                ),
+                pick(
+                    &["lo", "hi"],
+                    &["any", "mid", "very", "THEN", "lo_2", "lo\u{e9}"],
+                ),
+            )
+                .prop_map(|(v, is, m, t)| format!("{v} {is} {m}{t}"));
+            leaf.prop_recursive(4, 24, 3, |inner| {
+                prop_oneof![
+                    4 => (inner.clone(), pick(&["AND", "OR", "and", "or", "And"], &["ANDOR", "AND AND", "THEN"]), inner.clone())
+                        .prop_map(|(a, o, b)| format!("{a} {o} {b}")),
+                    1 => inner.clone().prop_map(|a| format!("({a})")),
+                    1 => inner.clone().prop_map(|a| format!("NOT ({a})")),
+                    1 => inner.clone().prop_map(|a| format!("( {a} ) AND x IS lo")),
+                    1 => inner.clone().prop_map(|a| format!("not {a}")),
+                    1 => inner.prop_map(|a| format!("NOT({a})OR(x IS hi)")),
+                ]
+            })
+        }
+
+        fn conclusion() -> impl Strategy<Value = String> {
+            (
+                pick(&["y", "w", "Y"], &["x", "v", "any"]),
+                pick(
+                    &["", "", "", "very ", "somewhat "],
+                    &["NOT ", "any ", "very;"],
+                ),
+                pick(&["lo", "hi"], &["mid", "any"]),
+                pick(
+                    &[
+                        "",
+                        "",
+                        "",
+                        " WITH 0.5",
+                        " with 1",
+                        " WITH .5",
+                        " WITH 1e-1",
+                        " WITH +0.3",
+                        " WITH 0",
+                    ],
+                    &[
+                        " WITH 2",
+                        " WITH nan",
+                        " WITH 1.",
+                        " WITH 0.5x",
+                        " WITH",
+                        " WITH -inf",
+                        " WITH 1E+0",
+                    ],
+                ),
+            )
+                .prop_map(|(v, h, t, w)| format!("{v} IS {h}{t}{w}"))
+        }
+
+        fn rule() -> impl Strategy<Value = (String, Vec<&'static str>)> {
+            let blanks = prop_oneof![
+                3 => Just(vec![" "]),
+                1 => proptest::collection::vec(
+                    select(&[" ", " ", " ", " ", "\n    ", "\t", " (* c *) ", " /* c */ ", " // c\n", " # c\n", "\u{a0}", "\r\n"][..]),
+                    1..12,
+                ),
+            ];
+            (
+                pick(
+                    &[
+                        "RULE 1 : ",
+                        "rule 2: ",
+                        "RULE a.b :",
+                        "Rule 7\t:\t",
+                        "RULE 3:",
+                    ],
+                    &["RULE ", "RULE 1 ", "RULE 1 := ", "RULE :"],
+                ),
+                pick(&["IF ", "if ", "IF(", "iF "], &["IFF ", "WHEN "]),
+                condition(),
+                pick(&[" THEN ", " then ", " THEN\n "], &["THEN(", " THENy "]),
+                proptest::collection::vec(conclusion(), 1..4),
+                pick(&[", ", " and ", " AND ", " , "], &[" OR ", " ; "]),
+                pick(&[";", "", " ;", "\n"], &[";;", ",", " ACT : MIN;"]),
+                blanks,
+            )
+                .prop_map(|(r, i, c, t, k, sep, end, b)| {
+                    (format!("{r}{i}{c}{t}{}{end}", k.join(sep)), b)
+                })
+        }
+
+        /// Puts blanks and comments in place of some spaces.
+        fn respace(text: &str, seps: &[&str]) -> String {
+            let mut out = String::with_capacity(text.len() + 16);
+            for (i, part) in text.split(' ').enumerate() {
+                if i > 0 {
+                    out.push_str(seps[i % seps.len()]);
+                }
+                out.push_str(part);
+            }
+            out
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(500))]
+
+            #[test]
+            fn direct_pass_agrees_with_the_grammar(
+                rules in proptest::collection::vec(rule(), 1..6),
+                extra in select(&["", "ACT : MIN;\n", "ACCU : MAX;\n", "ENABLED : TRUE;\n", "OR : MAX;\n", "END_RULEBLOCK\nRULEBLOCK s\n"][..]),
+                tail in select(&["END_RULEBLOCK\nEND_FUNCTION_BLOCK\n", "END_RULEBLOCK\nEND_FUNCTION_BLOCK", "END_FUNCTION_BLOCK\n", ""][..]),
+            ) {
+                let mut body = String::new();
+                for (i, (r, blanks)) in rules.iter().enumerate() {
+                    body.push_str(&respace(r, blanks));
+                    body.push('\n');
+                    if i == 0 {
+                        body.push_str(extra);
+                    }
+                }
+                let src = format!("{HEAD}{body}{tail}");
+                all_passes_agree(&src, &src);
+            }
+        }
     }
 }
