@@ -150,11 +150,53 @@ pub struct Defuzzify {
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct DefaultValue {
     /// The value used when no rule fires (NaN when none was given or `nan` was written).
+    /// In JSON a number, or the string `"nan"`, `"inf"` or `"-inf"`.
+    #[serde(with = "non_finite")]
     pub value: f64,
     /// `NC`: keep the previous value when no rule fires.
     pub keep_previous: bool,
     /// Whether a `DEFAULT` line was present at all.
     pub explicit: bool,
+}
+
+/// An `f64` in JSON that keeps NaN and the infinities, which JSON numbers cannot
+/// hold (serde_json would write `null` for all three): a finite value is a number,
+/// the others are the strings `"nan"`, `"inf"` and `"-inf"`. Reading also takes
+/// `null` as NaN.
+mod non_finite {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+        if v.is_nan() {
+            s.serialize_str("nan")
+        } else if v.is_infinite() {
+            s.serialize_str(if *v > 0.0 { "inf" } else { "-inf" })
+        } else {
+            s.serialize_f64(*v)
+        }
+    }
+
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Repr {
+        Number(f64),
+        Text(String),
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        match Option::<Repr>::deserialize(d)? {
+            None => Ok(f64::NAN),
+            Some(Repr::Number(v)) => Ok(v),
+            Some(Repr::Text(t)) => match t.as_str() {
+                "nan" => Ok(f64::NAN),
+                "inf" => Ok(f64::INFINITY),
+                "-inf" => Ok(f64::NEG_INFINITY),
+                _ => Err(serde::de::Error::custom(format!(
+                    "expected a number, \"nan\", \"inf\" or \"-inf\", found \"{t}\""
+                ))),
+            },
+        }
+    }
 }
 
 impl PartialEq for DefaultValue {

@@ -103,3 +103,42 @@ fn dump_prints_the_model_as_json() {
     assert_eq!(out.status.code(), Some(1));
     assert!(out.stdout.is_empty());
 }
+
+/// JSON has no NaN: the dump writes `DEFAULT := nan` as the string "nan" (serde_json
+/// alone writes `null`), and the JSON reads back into the same model.
+#[test]
+fn dump_keeps_a_nan_default() {
+    let src = GOOD.replace("DEFAULT := 0;", "DEFAULT := nan;");
+    let p = temp("dumpnan.fcl", &src);
+    let out = fcl()
+        .args(["dump", "--json"])
+        .arg(&p)
+        .output()
+        .expect("run fcl");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let fb = &v["blocks"][0];
+    let default = &fb["variables"][1]["defuzzify"]["default"];
+    assert_eq!(default["value"], "nan", "{default}");
+    assert_eq!(default["explicit"], true);
+    // A finite default stays a number, and the model reads back unchanged.
+    let file = fuzzy_dsl::parse::parse(&src).expect("parses");
+    let back: fuzzy_dsl::FclFile =
+        serde_json::from_slice(&out.stdout).expect("the dump reads back");
+    assert_eq!(back, file);
+    let p = temp("dumpzero.fcl", GOOD);
+    let out = fcl()
+        .args(["dump", "--json"])
+        .arg(&p)
+        .output()
+        .expect("run fcl");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(
+        v["blocks"][0]["variables"][1]["defuzzify"]["default"]["value"],
+        0.0
+    );
+}
