@@ -3,7 +3,8 @@
 //! Rules are most of a large rule base, and pest spends some forty thousand
 //! instructions on each (a rule call, a token and error-tracking bookkeeping per
 //! keyword, identifier and skipped blank). This reader takes the plain form —
-//! ASCII words, blanks without comments, `RULE label : IF … THEN … [WITH w] ;` or
+//! ASCII words, ASCII blanks and comments (found by the trivia scan, which ends
+//! them where the grammar does), `RULE label : IF … THEN … [WITH w] ;` or
 //! fuzzylite's rule without `;` — and builds exactly the [`Rule`] that the grammar
 //! and the lowering would (same tree, names, weights and spans). Anything else,
 //! every statement that is not such a rule and every rule the lowering would
@@ -13,6 +14,7 @@
 
 use super::lower::{make_rule, MAX_DEPTH};
 use super::names;
+use super::trivia::Trivia;
 use crate::model::{Antecedent, Conclusion, Hedge, Proposition, Rule, Span};
 
 /// Words the reader never takes as a variable or term name: the grammar's
@@ -74,9 +76,10 @@ const MAX_NESTING: usize = 32;
 
 /// The rule statement at `start` (where `RULE` begins) and the byte just after
 /// it, or `None` when the grammar must read it.
-pub(crate) fn rule(src: &str, start: usize) -> Option<(Rule, usize)> {
+pub(crate) fn rule(src: &str, trivia: &Trivia, start: usize) -> Option<(Rule, usize)> {
     let mut r = Reader {
         src,
+        trivia,
         b: src.as_bytes(),
         pos: start,
         nesting: 0,
@@ -151,6 +154,7 @@ pub(crate) fn rule(src: &str, start: usize) -> Option<(Rule, usize)> {
 
 struct Reader<'a> {
     src: &'a str,
+    trivia: &'a Trivia,
     b: &'a [u8],
     pos: usize,
     nesting: usize,
@@ -161,19 +165,19 @@ impl Reader<'_> {
         self.b.get(self.pos).copied()
     }
 
-    /// Skips ASCII blanks; `None` where a comment, other white space or a
-    /// non-ASCII character follows (the grammar knows what to make of those).
+    /// Skips ASCII blanks and comments; `None` where other white space, a
+    /// control or non-ASCII character follows (the grammar knows what to make of
+    /// those).
     fn blank(&mut self) -> Option<()> {
         while let Some(c) = self.peek() {
-            if matches!(c, b' ' | b'\t' | b'\n' | b'\r') {
-                self.pos += 1;
-            } else {
-                let next = self.b.get(self.pos + 1).copied();
-                let odd = !(0x20..0x80).contains(&c)
-                    || c == b'#'
-                    || c == b'/'
-                    || (c == b'(' && next == Some(b'*'));
-                return (!odd).then_some(());
+            match c {
+                b' ' | b'\t' | b'\n' | b'\r' => self.pos += 1,
+                b'#' | b'/' | b'(' => match self.trivia.comment_at(self.pos) {
+                    Some(k) if k.span.end > self.pos => self.pos = k.span.end,
+                    _ if c == b'(' && self.b.get(self.pos + 1) != Some(&b'*') => return Some(()),
+                    _ => return None,
+                },
+                _ => return (0x20..0x80).contains(&c).then_some(()),
             }
         }
         Some(())
@@ -423,7 +427,7 @@ mod tests {
     use super::*;
 
     fn read(src: &str) -> Option<(Rule, usize)> {
-        rule(src, 0)
+        rule(src, &super::super::trivia::scan(src), 0)
     }
 
     #[test]
@@ -470,11 +474,25 @@ mod tests {
     }
 
     #[test]
+    fn reads_comments_as_blanks() {
+        let src = "RULE 1 : IF x IS a (* c *) AND/* d */y IS b // e\n THEN o IS d; # f";
+        let (r, end) = read(src).expect("rule with comments");
+        assert_eq!(
+            &src[..end],
+            src.split_once(';').unwrap().0.to_string() + ";"
+        );
+        assert!(matches!(&r.antecedent, Antecedent::And(..)));
+        // Without `;` the span runs over the comments up to the next rule.
+        let src = "RULE 1 : IF x IS a THEN o IS d # why\n  (* next *)\n  RULE 2";
+        let (_, end) = read(src).expect("rule with a trailing comment");
+        assert_eq!(end, src.find("RULE 2").unwrap());
+    }
+
+    #[test]
     fn declines_what_the_grammar_must_read() {
         for src in [
-            "RULE 1 : IF x IS a (* c *) THEN o IS d;",
-            "RULE 1 : IF x IS a // c\n THEN o IS d;",
-            "RULE 1 : IF x IS a # c\n THEN o IS d;",
+            "RULE 1 : IF x IS a / THEN o IS d;",
+            "RULE 1 : IF x IS a (* c THEN o IS d;",
             "RULE 1 : IF x IS a THEN o IS NOT d;",
             "RULE 1 : IF x IS any THEN o IS d;",
             "RULE 1 : IF x IS very THEN o IS d;",

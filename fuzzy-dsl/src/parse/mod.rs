@@ -139,7 +139,7 @@ fn within(inner: Span, outer: Span) -> bool {
 fn direct(src: &str, trivia: &Trivia, asm: &mut Assembler) -> bool {
     let mut pos = trivia.skip(src, 0);
     while pos < src.len() {
-        if let Some((rule, end)) = fast::rule(src, pos) {
+        if let Some((rule, end)) = fast::rule(src, trivia, pos) {
             asm.push(Stmt::Rule(rule));
             pos = trivia.skip(src, end);
             continue;

@@ -91,7 +91,8 @@ impl Trivia {
         }
     }
 
-    fn comment_at(&self, pos: usize) -> Option<&Comment> {
+    /// The comment that starts at `pos`.
+    pub fn comment_at(&self, pos: usize) -> Option<&Comment> {
         self.comments
             .binary_search_by_key(&pos, |c| c.span.start)
             .ok()
