@@ -246,42 +246,73 @@ fn cross_fields(seeds: std::ops::Range<u64>, edit: impl Fn(&mut Scenario)) -> (u
     (seeds.count() - failed.len(), failed)
 }
 
-/// Unseen fields: these seeds were not used while designing the controller or the
-/// switching (development used other seeds of the same generator). The leader's
-/// own navigation controller fails on a few of them by itself, so the pair is
-/// compared with the leader alone; the thresholds were fixed before this seed range
-/// was first run.
-#[test]
-fn leader_and_follower_cross_unseen_sparse_fields() {
-    let seeds = 31_000..31_040u64;
+/// The three configurations over `seeds`: the leader alone, the pair with the
+/// default C2 target (the leader's track), and the pair with C2 always toward the
+/// slot. Prints the counts and returns the failing seeds of each.
+fn compare_on(seeds: std::ops::Range<u64>) -> [Vec<u64>; 3] {
     let n = seeds.clone().count();
     let (solo, solo_failed) = cross_fields(seeds.clone(), |s| s.robots.truncate(1));
-    let (slot, slot_failed) = cross_fields(seeds.clone(), |_| {});
-    let (track, track_failed) = cross_fields(seeds, |s| {
-        s.robots[1].follower.as_mut().unwrap().c2_target = C2Target::Track;
+    let (track, track_failed) = cross_fields(seeds.clone(), |_| {});
+    let (slot, slot_failed) = cross_fields(seeds.clone(), |s| {
+        s.robots[1].follower.as_mut().unwrap().c2_target = C2Target::Slot;
     });
     println!(
-        "unseen sparse fields, arrived without collision: leader alone {solo}/{n} (fails {solo_failed:?}); \
-         leader + follower, C2 to the slot {slot}/{n} (fails {slot_failed:?}), \
-         C2 along the leader's track {track}/{n} (fails {track_failed:?})"
+        "sparse fields {seeds:?}, arrived without collision: leader alone {solo}/{n} (fails {solo_failed:?}); \
+         leader + follower, C2 along the leader's track (default) {track}/{n} (fails {track_failed:?}), \
+         C2 toward the slot {slot}/{n} (fails {slot_failed:?})"
     );
     assert!(slot * 10 >= n * 7, "slot: {slot}/{n}");
-    assert!(track * 40 >= n * 31, "track: {track}/{n}");
+    [solo_failed, track_failed, slot_failed]
+}
+
+/// Unseen fields: seeds 31000-31039 were not used while designing the controller
+/// or the switching (development used other seeds of the same generator). With the
+/// default configuration both robots arrive, without collision, on every one.
+#[test]
+fn leader_and_follower_cross_unseen_sparse_fields() {
+    let [solo_failed, track_failed, _] = compare_on(31_000..31_040);
+    assert!(
+        solo_failed.is_empty(),
+        "the leader alone fails {solo_failed:?}"
+    );
+    assert!(
+        track_failed.is_empty(),
+        "leader + follower fail on seeds {track_failed:?}"
+    );
+}
+
+/// A second, disjoint range, for the fix of the track gap (see docs/formation.md).
+/// The leader's own navigation controller fails on 3 of these fields by itself
+/// (32017, 32021 and 32027: a wall end between its rays), so the pair can fail
+/// there too; the follower must add no failure of its own.
+#[test]
+fn the_follower_adds_no_failure_on_a_second_seed_range() {
+    let [solo_failed, track_failed, _] = compare_on(32_000..32_040);
+    let added: Vec<u64> = track_failed
+        .iter()
+        .copied()
+        .filter(|s| !solo_failed.contains(s))
+        .collect();
+    assert!(
+        added.is_empty(),
+        "the pair fails where the leader alone arrives: seeds {added:?}"
+    );
+    assert!(solo_failed.len() <= 3, "leader alone fails {solo_failed:?}");
 }
 
 #[test]
-fn the_scenarios_also_succeed_with_c2_along_the_track() {
+fn the_scenarios_also_succeed_with_c2_toward_the_slot() {
     for name in ["fig19", "fig20", "wedge5", "column4", "line3"] {
         let mut s = scenario(name);
         for r in &mut s.robots {
             if let Some(f) = &mut r.follower {
-                f.c2_target = C2Target::Track;
+                f.c2_target = C2Target::Slot;
             }
         }
         let m = run(&s);
         assert_success(&m);
         println!(
-            "{name} (C2 along the track): RMS {:?} cm",
+            "{name} (C2 toward the slot): RMS {:?} cm",
             m.formation_rms_cm
         );
     }

@@ -16,14 +16,28 @@ use super::switching::{Mode, Switch, SwitchConfig};
 use super::trail::Trail;
 use crate::kinematics::Pose;
 
+/// With [`C2Target::Track`], a follower in C2 leaves the track for its slot once
+/// the situation has been calm (own rays clear, the followed robot not avoiding)
+/// for this many hold times ([`SwitchConfig::hold_s`]): then the navigation
+/// controller turns it toward the slot, the slot comes ahead, and after one more
+/// hold time the switch returns to C1. On the track behind the leader the slot is
+/// usually beside or behind the follower, so without this step the "slot ahead"
+/// exit condition would keep it in C2.
+pub const TRACK_CALM_HOLDS: f64 = 2.0;
+
 /// What C2 steers for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum C2Target {
-    /// The follower's slot (reference point), as the issue specifies.
-    #[default]
+    /// Always the follower's slot (reference point), as the issue words it.
     Slot,
-    /// A point on the followed robot's recorded track while that robot moves
-    /// (see [`Trail`]); the slot once the follower has caught up or the robot stops.
+    /// The default: a point on the followed robot's recorded track while that
+    /// robot moves (see [`Trail`]), so the follower retraces a way that a robot of
+    /// its size got through, at most up to [`Follower::track_gap_cm`] behind it;
+    /// the slot once the robot stops, or once the situation has been calm for
+    /// [`TRACK_CALM_HOLDS`] hold times. The slot, 25 cm beside the leader's path
+    /// in the paper's formation, often lies across the obstacle that the leader
+    /// is going round.
+    #[default]
     Track,
 }
 
@@ -68,7 +82,7 @@ impl FollowerSpec {
             offset,
             link: LinkConfig::IDEAL,
             switching: None,
-            c2_target: C2Target::Slot,
+            c2_target: C2Target::default(),
             rules: FORMATION_FCL.to_string(),
             origin: "formation.fcl".to_string(),
         }
@@ -88,6 +102,8 @@ pub struct Follower {
     input: C1Input,
     c2_target: C2Target,
     trail: Trail,
+    track_gap_cm: f64,
+    queue_spacing_cm: f64,
 
     /// Statistics of the run so far.
     pub stats: FollowerStats,
@@ -95,12 +111,14 @@ pub struct Follower {
 
 impl Follower {
     /// Builds a follower of robot index `followed`, whose chain of followed robots
-    /// ends at robot index `root` (the leader), with rays of `sensor_range` cm.
+    /// ends at robot index `root` (the leader), with rays of `sensor_range` cm;
+    /// `followed_radius_cm` is the body radius of the followed robot.
     pub fn new(
         spec: &FollowerSpec,
         followed: usize,
         root: usize,
         sensor_range: f64,
+        followed_radius_cm: f64,
     ) -> Result<Follower, String> {
         spec.link.validate().map_err(|e| format!("link: {e}"))?;
         let switching = spec
@@ -121,6 +139,8 @@ impl Follower {
             input: C1Input::default(),
             c2_target: spec.c2_target,
             trail: Trail::default(),
+            track_gap_cm: sensor_range + followed_radius_cm,
+            queue_spacing_cm: sensor_range + followed_radius_cm,
 
             stats: FollowerStats::default(),
         })
@@ -146,6 +166,31 @@ impl Follower {
         self.switch.mode()
     }
 
+    /// How far behind the followed robot, along its track, a follower in C2 with
+    /// [`C2Target::Track`] stays (cm): [`Follower::queue_spacing_cm`] times its
+    /// place in the queue plus one (see [`Follower::set_track_rank`]).
+    pub fn track_gap_cm(&self) -> f64 {
+        self.track_gap_cm
+    }
+
+    /// The spacing of followers queued on a track (cm): the follower's ray range
+    /// plus the followed robot's radius (35 cm by default), so that a follower
+    /// trailing at that distance does not see the robot ahead as an obstacle.
+    /// It is shorter than the along-track lag of the paper's slot (43.3 cm), so a
+    /// follower in its slot when the leader starts avoiding pursues the track at
+    /// once rather than counting as caught up.
+    pub fn queue_spacing_cm(&self) -> f64 {
+        self.queue_spacing_cm
+    }
+
+    /// Places this follower `rank` places back in the queue of followers of the
+    /// same robot (0 = first): its track gap is `(rank + 1)` times
+    /// [`Follower::queue_spacing_cm`], so followers that retrace the same track
+    /// line up instead of converging on one point.
+    pub fn set_track_rank(&mut self, rank: usize) {
+        self.track_gap_cm = (rank + 1) as f64 * self.queue_spacing_cm;
+    }
+
     /// The link (for its packet counters).
     pub fn link(&self) -> &Link {
         &self.link
@@ -168,7 +213,8 @@ impl Follower {
 
     /// Sends the followed robot's `packet` over the link, takes delivery of what
     /// has arrived by `t`, and returns the target for C2: the estimated slot (or,
-    /// with [`C2Target::Track`] while in C2 and the followed robot moves, the
+    /// with [`C2Target::Track`] while in C2, the followed robot moves and the
+    /// situation has not yet been calm for [`TRACK_CALM_HOLDS`] hold times, the
     /// pursuit point on its track), or the follower's own position while nothing
     /// has been received.
     pub fn receive(&mut self, t: f64, packet: Broadcast, own: &Pose) -> [f64; 2] {
@@ -181,9 +227,13 @@ impl Follower {
         };
         if self.c2_target == C2Target::Track {
             self.trail.record([e.pose[0], e.pose[1]]);
+            // Keep the follower's place on the track current in C1 too.
+            self.trail.locate([own.x, own.y]);
             let moving = e.v.abs() > super::run::STOP_SPEED;
-            if moving && self.mode() == Mode::Avoidance {
-                if let Some(p) = self.trail.pursuit([own.x, own.y], self.offset.distance_cm) {
+            let calm_s = TRACK_CALM_HOLDS * self.switch.config().hold_s;
+            let calm = self.switch.calm_for_s() >= calm_s - 1e-9;
+            if moving && self.mode() == Mode::Avoidance && !calm {
+                if let Some(p) = self.trail.pursuit([own.x, own.y], self.track_gap_cm) {
                     return p;
                 }
             }

@@ -49,6 +49,12 @@ impl Offset {
     pub fn bearing_deg(&self) -> f64 {
         self.bearing_rad.to_degrees()
     }
+
+    /// How far the slot lies behind the followed robot along its heading, cm:
+    /// `−d·cos β` (43.3 cm for the paper's slot; negative for a slot ahead).
+    pub fn along_track_lag_cm(&self) -> f64 {
+        -self.distance_cm * self.bearing_rad.cos()
+    }
 }
 
 /// Equation (5): the reference point `[x_ref, y_ref]` for a follower with `offset`
@@ -117,6 +123,15 @@ mod tests {
         assert!(close(left_facing_left, [0.0, -40.0]));
         let zero = Offset::from_cm_deg(0.0, 33.0).unwrap();
         assert!(close(reference_point(7.0, 8.0, PI, zero), [7.0, 8.0]));
+    }
+
+    #[test]
+    fn along_track_lag() {
+        assert!((Offset::PAPER.along_track_lag_cm() - 25.0 * 3f64.sqrt()).abs() < 1e-9);
+        let column = Offset::from_cm_deg(40.0, 180.0).unwrap();
+        assert!((column.along_track_lag_cm() - 40.0).abs() < 1e-9);
+        let ahead = Offset::from_cm_deg(40.0, 45.0).unwrap();
+        assert!(ahead.along_track_lag_cm() < 0.0);
     }
 
     #[test]

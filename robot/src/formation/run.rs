@@ -11,6 +11,10 @@
 //! 3. [`select`] after the navigation controller: C1 or C2;
 //! 4. [`observe`] after the move: formation errors and followers' arrival.
 //!
+//! [`attach`] also ranks the followers of each robot by their slots' along-track
+//! lag, so that followers retracing the same track queue up
+//! ([`Follower::set_track_rank`]).
+//!
 //! A robot that follows nobody reports `avoiding` while any of its rays, after the
 //! sensor memory, reads less than [`LEADER_AVOID_FRACTION`] of its range; a
 //! follower reports it while it is in C2, so avoidance propagates down a column.
@@ -55,11 +59,29 @@ pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), String
             )
         })?;
         let root = root_of(&followed, i);
-        let follower = Follower::new(f, j, root, spec.config.sensors.range)
+        let radius = scenario.robots[j].config.kinematics.radius;
+        let follower = Follower::new(f, j, root, spec.config.sensors.range, radius)
             .map_err(|e| format!("robot `{}`: {e}", spec.name))?;
         let lead = robots[j].state.pose;
         robots[i].target = reference_point(lead.x, lead.y, lead.theta, f.offset);
         robots[i].follower = Some(follower);
+    }
+    // Followers of the same robot queue on its track in the order of their slots'
+    // along-track lag (ties in scenario order).
+    let lag = |k: usize| {
+        scenario.robots[k]
+            .follower
+            .as_ref()
+            .map_or(0.0, |f| f.offset.along_track_lag_cm())
+    };
+    for i in 0..robots.len() {
+        let rank = (0..robots.len())
+            .filter(|&k| k != i && followed[k].is_some() && followed[k] == followed[i])
+            .filter(|&k| lag(k) < lag(i) || (lag(k) == lag(i) && k < i))
+            .count();
+        if let Some(f) = &mut robots[i].follower {
+            f.set_track_rank(rank);
+        }
     }
     Ok(())
 }

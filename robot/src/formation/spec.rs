@@ -7,7 +7,7 @@
 //! offset = [50.0, 150.0]         # slot: distance (cm), bearing (deg) from its heading
 //! start = [25.0, -43.3, 0.0]
 //! formation_rules = "../rules/formation.fcl"   # C1; default: the bundled rules
-//! c2_target = "slot"            # what C2 steers for: "slot" (default) or "track"
+//! c2_target = "track"            # what C2 steers for: "track" (default) or "slot"
 //! [robots.link]                  # optional; default: ideal
 //! latency_s = 0.0
 //! drop_probability = 0.1
@@ -297,7 +297,7 @@ start = [25.0, -43.3, 0.0]
         assert!((f.offset.bearing_deg() - 150.0).abs() < 1e-12);
         assert_eq!(f.link, crate::formation::LinkConfig::IDEAL);
         assert_eq!(f.switching, None);
-        assert_eq!(f.c2_target, C2Target::Slot);
+        assert_eq!(f.c2_target, C2Target::Track);
         let text = format!(
             "{PAIR}[robots.link]\nlatency_s = 0.1\ndrop_probability = 0.25\nseed = 9\non_drop = \"hold\"\n[robots.switching]\nhold_s = 2.0\n"
         );
@@ -376,12 +376,12 @@ start = [25.0, -43.3, 0.0]
         assert_eq!(e.key.as_deref(), Some("robots[1].c2_target"), "{e}");
         let ok = PAIR.replace(
             "offset = [50.0, 150.0]",
-            "offset = [50.0, 150.0]\nc2_target = \"track\"",
+            "offset = [50.0, 150.0]\nc2_target = \"slot\"",
         );
         let s = Scenario::parse(&ok, "s.toml", None).unwrap();
         assert_eq!(
             s.robots[1].follower.as_ref().unwrap().c2_target,
-            C2Target::Track
+            C2Target::Slot
         );
         let e = err(&format!("{PAIR}[robots.switching]\nhold_s = -1.0\n"));
         assert_eq!(e.key.as_deref(), Some("robots[1].switching.hold_s"), "{e}");

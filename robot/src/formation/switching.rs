@@ -108,6 +108,7 @@ pub struct Switch {
     config: SwitchConfig,
     mode: Mode,
     clear_for_s: f64,
+    calm_for_s: f64,
 }
 
 impl Switch {
@@ -117,6 +118,7 @@ impl Switch {
             config,
             mode: Mode::Formation,
             clear_for_s: 0.0,
+            calm_for_s: 0.0,
         }
     }
 
@@ -133,6 +135,13 @@ impl Switch {
     /// How long the clear condition has held so far while in C2 (s).
     pub fn clear_for_s(&self) -> f64 {
         self.clear_for_s
+    }
+
+    /// How long, in C2, every own ray has read at least [`SwitchConfig::exit_cm`]
+    /// and the followed robot has not been avoiding, whatever the slot's bearing
+    /// (s). It is 0 in C1.
+    pub fn calm_for_s(&self) -> f64 {
+        self.calm_for_s
     }
 
     /// Whether a slot at `distance_cm` and `angle_deg` (follower heading minus the
@@ -161,12 +170,14 @@ impl Switch {
                 }
             }
             Mode::Avoidance => {
-                let clear = own_min_cm >= self.config.exit_cm && !followed_avoiding && slot_ahead;
-                if clear {
+                let calm = own_min_cm >= self.config.exit_cm && !followed_avoiding;
+                self.calm_for_s = if calm { self.calm_for_s + dt } else { 0.0 };
+                if calm && slot_ahead {
                     self.clear_for_s += dt;
                     if self.clear_for_s >= self.config.hold_s - 1e-9 {
                         self.mode = Mode::Formation;
                         self.clear_for_s = 0.0;
+                        self.calm_for_s = 0.0;
                     }
                 } else {
                     self.clear_for_s = 0.0;
@@ -318,6 +329,23 @@ mod tests {
         assert_eq!(s.update(30.0, false, true, DT), Mode::Formation);
         // Once in C1, a slot swinging to the side does not switch by itself.
         assert_eq!(s.update(30.0, false, false, DT), Mode::Formation);
+    }
+
+    #[test]
+    fn calm_time_ignores_the_slot_bearing_and_restarts() {
+        let mut s = Switch::new(cfg());
+        s.update(30.0, false, false, DT);
+        assert_eq!(s.calm_for_s(), 0.0, "C1 has no calm time");
+        s.update(10.0, false, false, DT);
+        for _ in 0..30 {
+            assert_eq!(s.update(30.0, false, false, DT), Mode::Avoidance);
+        }
+        assert!((s.calm_for_s() - 1.5).abs() < 1e-9, "{}", s.calm_for_s());
+        assert_eq!(s.clear_for_s(), 0.0, "the slot is not ahead");
+        s.update(28.0, false, false, DT);
+        assert_eq!(s.calm_for_s(), 0.0, "a ray in the band breaks the calm");
+        s.update(30.0, true, false, DT);
+        assert_eq!(s.calm_for_s(), 0.0, "so does the leader avoiding");
     }
 
     #[test]

@@ -1,29 +1,37 @@
 //! The followed robot's track, for C2 in [`C2Target::Track`](super::follower::C2Target) mode.
 //!
-//! The follower records where the followed robot has been (as the link tells it)
-//! every centimetre of its travel. The leader's own path is one that a robot of
-//! its size got through, so steering for a point on it is a way around the
-//! obstacle that needs no map: the pursuit point is [`Trail::LOOKAHEAD_CM`] further
-//! along the track than the track point nearest to the follower, but never closer
-//! to the followed robot than the slot distance.
+//! The follower records where the followed robot has been (as the link tells it),
+//! one vertex per received pose, as a polyline. The leader's own path is one that a
+//! robot of its size got through, so steering for a point on it is a way around
+//! the obstacle that needs no map. The follower's place on the track is its
+//! projection onto the polyline; the pursuit point is [`Trail::LOOKAHEAD_CM`]
+//! further along the track, but never closer to the followed robot (along the
+//! track) than a gap, and never behind the follower's place: a follower that has
+//! caught up waits on the track.
+//!
+//! Both the place and the pursuit point are interpolated along the polyline, so
+//! they move continuously with the follower and the track. Picking recorded points
+//! instead would make the target jump by a point spacing whenever rounding decides
+//! a tie (a leader at 10 cm/s moves exactly 0.5 cm per 0.05 s step), and a run would
+//! no longer be reproducible to the last digits from a slightly different step.
 
 /// A recorded track.
 #[derive(Debug, Clone, Default)]
 pub struct Trail {
     /// `[x, y, s]`: position (cm) and arc length from the first point (cm).
     points: Vec<[f64; 3]>,
-    /// Index of the point nearest to the follower at the last query.
+    /// Index of the first vertex of the segment the follower was last placed on.
     cursor: usize,
 }
 
 impl Trail {
-    /// Spacing of recorded points, cm.
-    pub const SPACING_CM: f64 = 1.0;
+    /// A pose closer than this to the last vertex adds no vertex, cm.
+    pub const MIN_SPACING_CM: f64 = 1e-6;
     /// How far along the track the pursuit point lies, cm.
     pub const LOOKAHEAD_CM: f64 = 40.0;
-    /// Points this far behind the follower's nearest point are forgotten, cm.
+    /// Vertices this far behind the follower's place are forgotten, cm.
     const KEEP_BEHIND_CM: f64 = 60.0;
-    /// The nearest point is searched this far ahead of the last one, cm.
+    /// The follower's place is searched this far ahead of the last one, cm.
     const SEARCH_AHEAD_CM: f64 = 300.0;
 
     /// Records the followed robot at `p` (cm).
@@ -32,14 +40,14 @@ impl Trail {
             None => self.points.push([p[0], p[1], 0.0]),
             Some(l) => {
                 let d = (p[0] - l[0]).hypot(p[1] - l[1]);
-                if d >= Self::SPACING_CM {
+                if d >= Self::MIN_SPACING_CM {
                     self.points.push([p[0], p[1], l[2] + d]);
                 }
             }
         }
     }
 
-    /// Number of points kept.
+    /// Number of vertices kept.
     pub fn len(&self) -> usize {
         self.points.len()
     }
@@ -49,26 +57,36 @@ impl Trail {
         self.points.is_empty()
     }
 
-    /// The pursuit point for a follower at `own` that keeps `gap_cm` of track
-    /// between itself and the followed robot; `None` when the follower is already
-    /// within `gap_cm` of the track's end (then the slot is the better target).
-    pub fn pursuit(&mut self, own: [f64; 2], gap_cm: f64) -> Option<[f64; 2]> {
-        let end = self.points.last()?[2];
-        let from = self.cursor.min(self.points.len() - 1);
+    /// Places a follower at `own` on the track: the arc length of its projection
+    /// onto the polyline, searched from the last place onwards. Forgets vertices
+    /// well behind it. `None` when nothing is recorded.
+    pub fn locate(&mut self, own: [f64; 2]) -> Option<f64> {
+        let n = self.points.len();
+        if n == 0 {
+            return None;
+        }
+        if n == 1 {
+            return Some(0.0);
+        }
+        let from = self.cursor.min(n - 2);
         let limit = self.points[from][2] + Self::SEARCH_AHEAD_CM;
-        let mut best = (f64::INFINITY, from);
-        for (k, p) in self.points.iter().enumerate().skip(from) {
-            if p[2] > limit {
+        let mut best = (f64::INFINITY, from, 0.0);
+        for k in from..n - 1 {
+            let (a, b) = (self.points[k], self.points[k + 1]);
+            if a[2] > limit {
                 break;
             }
-            let d = (p[0] - own[0]).hypot(p[1] - own[1]);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len2 = dx * dx + dy * dy;
+            let t = (((own[0] - a[0]) * dx + (own[1] - a[1]) * dy) / len2).clamp(0.0, 1.0);
+            let d = (a[0] + t * dx - own[0]).hypot(a[1] + t * dy - own[1]);
             if d < best.0 {
-                best = (d, k);
+                best = (d, k, t);
             }
         }
-        self.cursor = best.1;
-        let s_near = self.points[self.cursor][2];
-        // Forget what lies well behind the follower.
+        let (_, k, t) = best;
+        let s_near = self.points[k][2] + t * (self.points[k + 1][2] - self.points[k][2]);
+        self.cursor = k;
         let drop = self.points[..self.cursor]
             .iter()
             .take_while(|p| p[2] < s_near - Self::KEEP_BEHIND_CM)
@@ -77,16 +95,34 @@ impl Trail {
             self.points.drain(..drop);
             self.cursor -= drop;
         }
-        let s_max = end - gap_cm;
-        if s_near >= s_max {
-            return None;
+        Some(s_near)
+    }
+
+    /// The point of the track at arc length `s`, interpolated (clamped to the
+    /// recorded part at or after the cursor).
+    fn point_at(&self, s: f64) -> [f64; 2] {
+        let n = self.points.len();
+        for k in self.cursor..n.saturating_sub(1) {
+            let (a, b) = (self.points[k], self.points[k + 1]);
+            if s <= b[2] {
+                let t = ((s - a[2]) / (b[2] - a[2])).clamp(0.0, 1.0);
+                return [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+            }
         }
-        let want = (s_near + Self::LOOKAHEAD_CM).min(s_max);
-        let p = self.points[self.cursor..]
-            .iter()
-            .find(|p| p[2] >= want)
-            .unwrap_or(&self.points[self.points.len() - 1]);
-        Some([p[0], p[1]])
+        let l = self.points[n - 1];
+        [l[0], l[1]]
+    }
+
+    /// The pursuit point for a follower at `own` that keeps `gap_cm` of track
+    /// between itself and the followed robot: [`Trail::LOOKAHEAD_CM`] beyond the
+    /// follower's place on the track ([`Trail::locate`]), at most up to `gap_cm`
+    /// before the track's end, and never behind the follower's place (a follower
+    /// that has caught up waits on the track). `None` when nothing is recorded.
+    pub fn pursuit(&mut self, own: [f64; 2], gap_cm: f64) -> Option<[f64; 2]> {
+        let s_near = self.locate(own)?;
+        let end = self.points.last()?[2];
+        let want = (s_near + Self::LOOKAHEAD_CM).min(end - gap_cm).max(s_near);
+        Some(self.point_at(want))
     }
 }
 
@@ -117,22 +153,53 @@ mod tests {
             (p[1] - 100.0).abs() < 1e-9 && (p[0] - 30.0).abs() < 1e-9,
             "{p:?}"
         );
-        // Within 50 cm of the end, never past end − gap; at the end, None.
+        // Within 50 cm of the end, never past end − gap.
         let p = t.pursuit([30.0, 100.0], 50.0).unwrap();
         assert!((p[0] - 50.0).abs() < 1e-9, "{p:?}");
-        assert_eq!(t.pursuit([80.0, 100.0], 50.0), None);
+        // Caught up (inside the gap): it waits at its place on the track.
+        let p = t.pursuit([80.0, 103.0], 50.0).unwrap();
+        assert!((p[0] - 80.0).abs() < 1e-9 && p[1] == 100.0, "{p:?}");
         // Old points behind the follower were dropped.
         assert!(t.len() < 201);
     }
 
     #[test]
-    fn records_every_centimetre() {
+    fn a_follower_in_the_paper_slot_pursues_the_track() {
+        // The leader drove 200 cm up the y axis and stands at (0, 200). The paper's
+        // slot (50 cm at 150°) is at (25, 156.7): its nearest track point is 43.3 cm
+        // behind the leader, so with the default 35 cm gap the follower there is
+        // sent 8.3 cm up the track. (With a gap as long as the slot distance,
+        // 50 cm, it would count as caught up and wait abeam of its slot.)
+        let mut t = Trail::default();
+        for k in 0..=200 {
+            t.record([0.0, k as f64]);
+        }
+        let slot = [25.0, 200.0 - 50.0 * 30f64.to_radians().cos()];
+        let p = t.clone().pursuit(slot, 35.0).unwrap();
+        assert!(p[0].abs() < 1e-9 && (p[1] - 165.0).abs() < 1e-9, "{p:?}");
+        let p = t.pursuit(slot, 50.0).unwrap();
+        assert!(p[0].abs() < 1e-9 && (p[1] - slot[1]).abs() < 1e-9, "{p:?}");
+    }
+
+    #[test]
+    fn records_every_pose_and_places_the_follower_continuously() {
         let mut t = Trail::default();
         assert!(t.is_empty());
         assert_eq!(t.pursuit([0.0, 0.0], 10.0), None);
         for k in 0..1000 {
             t.record([0.0, k as f64 * 0.1]);
         }
-        assert_eq!(t.len(), 100, "0.1 cm steps: one point per cm");
+        t.record([0.0, 99.9]);
+        assert_eq!(t.len(), 1000, "a repeated pose adds no vertex");
+        // A follower moved by a hair gets a target moved by about as much.
+        let a = t.clone().pursuit([3.0, 20.0], 10.0).unwrap();
+        let b = t.pursuit([3.0, 20.0 + 1e-9], 10.0).unwrap();
+        assert!(
+            (a[1] - 60.0).abs() < 1e-9 && (b[1] - a[1]).abs() < 1e-8,
+            "{a:?} {b:?}"
+        );
+        // The place is the projection, between vertices too.
+        let s = t.locate([3.0, 50.04]).unwrap();
+        assert!((s - 50.04).abs() < 1e-9, "{s}");
     }
 }
