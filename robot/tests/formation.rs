@@ -265,9 +265,12 @@ fn compare_on(seeds: std::ops::Range<u64>) -> [Vec<u64>; 3] {
     [solo_failed, track_failed, slot_failed]
 }
 
-/// Unseen fields: seeds 31000-31039 were not used while designing the controller
-/// or the switching (development used other seeds of the same generator). With the
-/// default configuration both robots arrive, without collision, on every one.
+/// Seeds 31000-31039 were not used while designing the controllers or the switch
+/// (development used other seeds of the same generator). With C2 toward the slot
+/// the follower failed on 5 of them, which led to the track default (see
+/// docs/formation.md); so these are no longer unseen, and the next test's range is
+/// the check. With the default configuration both robots arrive, without
+/// collision, on every one.
 #[test]
 fn leader_and_follower_cross_unseen_sparse_fields() {
     let [solo_failed, track_failed, _] = compare_on(31_000..31_040);
@@ -281,7 +284,7 @@ fn leader_and_follower_cross_unseen_sparse_fields() {
     );
 }
 
-/// A second, disjoint range, for the fix of the track gap (see docs/formation.md).
+/// A second, disjoint range, not looked at while making the track the default.
 /// The leader's own navigation controller fails on 3 of these fields by itself
 /// (32017, 32021 and 32027: a wall end between its rays), so the pair can fail
 /// there too; the follower must add no failure of its own.
