@@ -303,6 +303,27 @@ fn the_follower_adds_no_failure_on_a_second_seed_range() {
     assert!(solo_failed.len() <= 3, "leader alone fails {solo_failed:?}");
 }
 
+/// Two more ranges of 100 fields each: the pair fails only where the leader alone
+/// fails.
+#[test]
+fn the_follower_adds_no_failure_on_200_more_fields() {
+    for seeds in [33_000..33_100u64, 34_000..34_100] {
+        let n = seeds.clone().count();
+        let (solo, solo_failed) = cross_fields(seeds.clone(), |s| s.robots.truncate(1));
+        let (pair, pair_failed) = cross_fields(seeds.clone(), |_| {});
+        println!(
+            "sparse fields {seeds:?}: leader alone {solo}/{n} (fails {solo_failed:?}), \
+             leader + follower {pair}/{n} (fails {pair_failed:?})"
+        );
+        let added: Vec<u64> = pair_failed
+            .iter()
+            .copied()
+            .filter(|s| !solo_failed.contains(s))
+            .collect();
+        assert!(added.is_empty(), "{seeds:?}: the follower adds {added:?}");
+    }
+}
+
 #[test]
 fn the_scenarios_also_succeed_with_c2_toward_the_slot() {
     for name in ["fig19", "fig20", "wedge5", "column4", "line3"] {
