@@ -546,7 +546,9 @@ proptest! {
 
     /// Curved terms (Gaussian, Bell, Cosine, mixed with PL ones): COG within
     /// 1e-6 of the range (the brute force's own error is far smaller on these
-    /// continuous aggregates, apart from rectangles' jumps).
+    /// continuous aggregates), or the PL test's 2e-5 when a rectangle or a
+    /// point list puts a jump in the aggregate (where the brute force's error
+    /// is O(range/N)).
     #[test]
     fn curved_cog_matches_brute_force(s in curved_system()) {
         let mut engine = Engine::compile(&build(&s), &EngineOptions::default()).unwrap();
@@ -557,7 +559,16 @@ proptest! {
             None => prop_assert!(got.is_nan()),
             Some(want) if want.is_nan() => prop_assert!(got.is_nan()),
             Some(want) => {
-                let tol = if cfg!(debug_assertions) { 1e-5 } else { 1e-6 } * (HI - LO);
+                let jumps = s
+                    .out_terms
+                    .iter()
+                    .any(|t| matches!(t, Shape::Rect(..) | Shape::Points(..)));
+                let tol = match (jumps, cfg!(debug_assertions)) {
+                    (true, false) => 2e-5,
+                    (true, true) => 2e-4,
+                    (false, false) => 1e-6,
+                    (false, true) => 1e-5,
+                } * (HI - LO);
                 prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");
             }
         }

@@ -2,20 +2,22 @@
 //!
 //! Under MAX accumulation the aggregate is, on each piece between
 //! breakpoints, one activated term: either clipped flat at its degree (MIN) or
-//! following its own smooth shape. The breakpoints are the terms' kinks plus
-//! the points where the highest activation changes or the highest one
-//! starts or stops being clipped; those are found by sampling the range at
-//! 64 points (at least 4 per elementary interval), halving a sample interval
-//! (up to 8 times) wherever another activation changes by more than its
-//! distance below the highest one, and solving for each change with
-//! safeguarded regula falsi (Illinois) to full precision. Each piece is
-//! checked again at its ends and middle before it is integrated. A flat piece
-//! then
-//! integrates in closed form and a smooth piece with the adaptive
-//! Gauss–Legendre rule of [`super::quadrature`], evaluating only its own
-//! term. A change of the highest activation that starts and ends between two
-//! samples without showing in the values at the samples (a narrow spike of a
-//! term that is far below at both samples) is not resolved.
+//! following its own smooth shape. The breakpoints are the terms' kinks and
+//! peaks (a Gaussian's mean, a Bell's or Cosine's centre, …) plus the points
+//! where the highest activation changes or the highest one starts or stops
+//! being clipped; those are found by sampling the range at 64 points (at
+//! least 4 per elementary interval), halving a sample interval (up to 8
+//! times) wherever another activation changes by more than its distance below
+//! the highest one, and solving for each change with safeguarded regula falsi
+//! (Illinois) to full precision. Each piece is checked again at its ends and
+//! middle before it is integrated; a piece whose state still changes inside
+//! after 48 such splits is integrated as a whole aggregate by the adaptive
+//! rule. A flat piece then integrates in closed form and a smooth piece with
+//! the embedded Gauss–Legendre pair of [`super::quadrature`], evaluating only
+//! its own term. A change of the highest activation that starts and ends
+//! between two samples without showing in the values at the samples or at a
+//! peak (a term crossing above the highest one and back away from its own
+//! peak) is not resolved.
 
 use super::compile::{Act, OutVar};
 use super::defuzz::act_tnorm;
@@ -229,10 +231,10 @@ fn switch_point(
     if sa.winner != sb.winner {
         let next = &acts[sb.winner];
         let mut g = |x: f64| value(o, cur, x, vars).0 - value(o, next, x, vars).0;
+        // A zero at `a` is a tie that the state at `a` already broke in
+        // `cur`'s favour (equal values, as where both are clipped at the same
+        // degree): the change lies to the right, so only a sign change counts.
         let (ga, gb) = (g(a), g(b));
-        if ga == 0.0 {
-            return a;
-        }
         if ga * gb < 0.0 {
             best = best.min(illinois(&mut g, a, b, ga, gb));
         }
@@ -276,9 +278,9 @@ fn piece(
     }
     let eps = 1e-9 * (b - a);
     let m = 0.5 * (a + b);
-    let (sa, _) = state(o, acts, a + eps, vars);
+    let (sa, va) = state(o, acts, a + eps, vars);
     let (sm, v) = state(o, acts, m, vars);
-    let (sb, _) = state(o, acts, b - eps, vars);
+    let (sb, vb) = state(o, acts, b - eps, vars);
     if depth > 0 && (sa != sm || sm != sb) {
         let r = if sa != sm {
             switch_point(o, acts, vars, a + eps, m, sa, sm)
@@ -291,7 +293,20 @@ fn piece(
             return;
         }
     }
-    if v == 0.0 {
+    if sa != sm || sm != sb {
+        // Out of depth with the state still changing inside: integrate the
+        // aggregate itself with the adaptive rule rather than one term.
+        let mut f = |x: f64| state(o, acts, x, vars).1.max(0.0);
+        let (ia, im) = integrate(&mut f, a, b, Quad::Adaptive(lo), scale, xs);
+        acc.0 += ia;
+        acc.1 += im;
+        return;
+    }
+    // Zero at both ends and in the middle: taken as zero throughout, since
+    // the peaks of the unimodal terms are breakpoints (between breakpoints
+    // such a term is monotone). The middle alone does not tell: a narrow term
+    // peaking at one end is zero there.
+    if va == 0.0 && v == 0.0 && vb == 0.0 {
         return;
     }
     let act = &acts[sm.winner];

@@ -553,6 +553,9 @@ impl Mf {
             return;
         }
         match self.shape {
+            // The peak of a unimodal term is a breakpoint too, so that the
+            // switch detection samples every term where it is highest.
+            Shape::Gaussian { mean, .. } => out.push(mean),
             Shape::GaussianProduct { ma, mb, .. } => out.extend([ma, mb]),
             Shape::Cosine { center, width } => {
                 out.extend([center - 0.5 * width, center, center + 0.5 * width])

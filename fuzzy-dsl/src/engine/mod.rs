@@ -65,7 +65,8 @@
 //!   closed form. Under ASUM it is a polynomial between breakpoints and is
 //!   integrated with a Gauss–Legendre rule of sufficient degree (exact); under
 //!   ESUM/HSUM and for curved terms adaptive quadrature reaches a relative
-//!   1e-12 (module `engine::quadrature`).
+//!   1e-10 (module `engine::quadrature`; COG under MAX piece by piece, module
+//!   `engine::curved`).
 //! * **COGS, WeightedAverage, WeightedSum** are fuzzylite's weighted
 //!   defuzzifiers over every fired conclusion: Sugeno Constant/Linear/Function
 //!   terms, singletons, and Tsukamoto for monotonic terms (module `engine::weighted`).

@@ -16,7 +16,9 @@
 //!   is integrated by adaptive bisection with an 8-node Gauss–Legendre rule on
 //!   each half (always split at least three times, so that a feature between
 //!   the nodes of both levels is not missed) until the two-level estimates
-//!   agree to a relative 1e-12 (the issue asks for 1e-9).
+//!   agree to a relative 1e-10 (the issue asks for 1e-9). Pieces known to be
+//!   smooth use an embedded pair instead: 16 nodes checked against 8 on the
+//!   same interval, bisecting until they agree to the same tolerance.
 //!
 //! The bisector solves `∫ₗₒˣ μ = half` by safeguarded Newton steps; maxima are
 //! found by sampling each elementary interval and refining with golden-section
@@ -106,7 +108,7 @@ pub(crate) enum Quad<'r> {
 /// A Gauss–Legendre rule on [-1, 1]: `(node, weight)` pairs.
 pub(crate) type GaussRule<'r> = &'r [(f64, f64)];
 
-const REL_TOL: f64 = 1e-12;
+const REL_TOL: f64 = 1e-10;
 const MAX_DEPTH: u32 = 40;
 const MIN_SPLITS: u32 = 3;
 
@@ -360,9 +362,25 @@ impl Generic<'_> {
                     let xm = golden_arg(f, c - dx, c + dx);
                     let ym = f(xm);
                     h = h.max(ym);
-                    if ncand < cand.len() {
-                        cand[ncand] = (xm, ym);
-                        ncand += 1;
+                    // Only a peak above its sample needs remembering (pass 2
+                    // sees the sample itself); when the list is full, the
+                    // lowest candidate gives way to a higher one.
+                    if ym > prev {
+                        if ncand < cand.len() {
+                            cand[ncand] = (xm, ym);
+                            ncand += 1;
+                        } else {
+                            let (i, low) =
+                                cand.iter()
+                                    .enumerate()
+                                    .fold(
+                                        (0, f64::INFINITY),
+                                        |m, (i, c)| if c.1 < m.1 { (i, c.1) } else { m },
+                                    );
+                            if ym > low {
+                                cand[i] = (xm, ym);
+                            }
+                        }
                     }
                 }
                 prev2 = prev;

@@ -763,3 +763,189 @@ fn probabilistic_sum_is_exact() {
         moment / area
     );
 }
+
+/// Area of the cosine term of width `w`, clipped at `h` (MIN activation),
+/// in closed form: flat at `h` where `μ ≥ h`, the cosine outside.
+fn clipped_cosine_area(w: f64, h: f64) -> f64 {
+    let k = 2.0 * std::f64::consts::PI / w;
+    let xh = (2.0 * h - 1.0).acos() / k;
+    2.0 * (h * xh + 0.5 * ((0.5 * w - xh) - (k * xh).sin() / k))
+}
+
+#[test]
+fn curved_cog_meets_the_relative_tolerance_in_closed_form() {
+    // Two clipped cosine terms with disjoint supports: the COG is the
+    // area-weighted mean of their centres, which is known in closed form.
+    let cos =
+        |name: &str, center: f64, width: f64| term(name, Membership::Cosine { center, width });
+    let f = fb(
+        vec![
+            input(
+                "x",
+                (0.0, 10.0),
+                vec![tri("lo", -10.0, 0.0, 10.0), tri("hi", 0.0, 10.0, 20.0)],
+            ),
+            output(
+                "y",
+                (0.0, 10.0),
+                vec![cos("a", 2.5, 3.0), cos("b", 7.0, 4.0)],
+                DefuzzMethod::Cog,
+                nan_default(),
+            ),
+        ],
+        vec![block(vec![
+            rule(is("x", "lo"), vec![then("y", "a")]),
+            rule(is("x", "hi"), vec![then("y", "b")]),
+        ])],
+    );
+    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+    for x in [0.5, 1.0, 3.0, 5.0, 7.7, 9.9] {
+        let (ha, hb) = (1.0 - x / 10.0, x / 10.0);
+        let (aa, ab) = (clipped_cosine_area(3.0, ha), clipped_cosine_area(4.0, hb));
+        let want = (2.5 * aa + 7.0 * ab) / (aa + ab);
+        let got = eval1(&mut e, x);
+        assert!(
+            (got - want).abs() <= 1e-9 * want.abs(),
+            "x={x}: {got} vs closed form {want} (relative error {:.2e})",
+            (got - want).abs() / want.abs()
+        );
+    }
+}
+
+#[test]
+fn maximum_at_a_jump_after_long_flat_stretches() {
+    // ASUM of a PROD-scaled rectangle and ramp: the maximum is the left limit
+    // at the rectangle's end, after flat stretches whose samples all look
+    // like local maxima (they once filled the candidate list and hid it).
+    let (end, ramp_end) = (9.326239553324003, 9.91062700318162);
+    for (method, want) in [
+        (DefuzzMethod::Lm, end),
+        (DefuzzMethod::Rm, end),
+        (DefuzzMethod::Mm, end),
+    ] {
+        let mut rb = block(vec![
+            rule(is("x", "lo"), vec![then("y", "p")]),
+            rule(is("x", "lo"), vec![then("y", "r")]),
+        ]);
+        rb.act = Some(Activation::Prod);
+        rb.accu = Some(SNorm::ProbabilisticSum);
+        let f = fb(
+            vec![
+                input("x", (0.0, 10.0), vec![tri("lo", -5.0, 0.0, 5.5)]),
+                output(
+                    "y",
+                    (0.0, 10.0),
+                    vec![
+                        term(
+                            "r",
+                            Membership::Rectangle {
+                                start: 6.739090598912083,
+                                end,
+                            },
+                        ),
+                        term(
+                            "p",
+                            Membership::Ramp {
+                                start: 7.650050616392544,
+                                end: ramp_end,
+                            },
+                        ),
+                    ],
+                    method,
+                    nan_default(),
+                ),
+            ],
+            vec![rb],
+        );
+        let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+        let got = eval1(&mut e, 3.1602687666967384);
+        assert!((got - want).abs() < 1e-6, "{method:?}: {got}, want {want}");
+    }
+}
+
+/// One output on [0, 10] fed by rules on one input `x` (term `on` is 1 at
+/// x = 0 and falls to 0 at x = 5.5): `terms` with the rules' conclusions.
+fn curved_case(terms: Vec<Term>, concl: &[&str], act: Activation) -> Engine {
+    let mut rb = block(
+        concl
+            .iter()
+            .map(|t| rule(is("x", "on"), vec![then("y", t)]))
+            .collect(),
+    );
+    rb.act = Some(act);
+    let f = fb(
+        vec![
+            input("x", (0.0, 10.0), vec![tri("on", -5.0, 0.0, 5.5)]),
+            output("y", (0.0, 10.0), terms, DefuzzMethod::Cog, nan_default()),
+        ],
+        vec![rb],
+    );
+    Engine::compile(&f, &EngineOptions::default()).unwrap()
+}
+
+#[test]
+fn curved_cog_of_a_gaussian_peaking_at_the_range_end() {
+    // A half Gaussian: its COG is σ·√(2/π). The middle of the range is far
+    // in its tail (zero in f64), which once made the piece look empty.
+    let sigma = 0.1;
+    let g = term("g", Membership::Gaussian { mean: 0.0, sigma });
+    let mut e = curved_case(vec![g], &["g"], Activation::Min);
+    let want = sigma * (2.0 / std::f64::consts::PI).sqrt();
+    let got = eval1(&mut e, 0.0);
+    assert!((got - want).abs() <= 1e-9 * want, "{got} vs {want}");
+}
+
+#[test]
+fn curved_cog_with_two_terms_clipped_at_the_same_degree() {
+    // Bell and Gaussian clipped at one degree tie where both are clipped;
+    // the switch search once stalled on the tie and lost the Bell's shoulder.
+    // Reference: trapezoid rule on 2·10⁷ intervals (numpy).
+    let terms = vec![
+        term(
+            "b",
+            Membership::Bell {
+                center: 4.187225544207691,
+                width: 0.8203630294777758,
+                slope: 3.1659986700590665,
+            },
+        ),
+        term(
+            "g",
+            Membership::Gaussian {
+                mean: 4.0970539081521125,
+                sigma: 1.3675066458050404,
+            },
+        ),
+    ];
+    let mut e = curved_case(terms, &["g", "b"], Activation::Min);
+    // x = 0.4822 gives both rules the degree 0.912169… of the original case.
+    let x = 5.5 * (1.0 - 0.9121694531155856);
+    let got = eval1(&mut e, x);
+    assert!((got - 4.103476254070744).abs() < 1e-8, "{got}");
+}
+
+#[test]
+fn curved_cog_finds_a_narrow_peak_between_samples() {
+    // A narrow Gaussian rising above a point-list term (constant beyond its
+    // points) only within ±0.05 of its mean: sampling alone misses it; the
+    // mean as a breakpoint does not. Reference: trapezoid rule (numpy).
+    let terms = vec![
+        term(
+            "g",
+            Membership::Gaussian {
+                mean: 4.252071357042763,
+                sigma: 0.1,
+            },
+        ),
+        term(
+            "p",
+            Membership::Points(vec![
+                (7.737298652470391, 0.879220826152244),
+                (8.54916867731906, 0.8364801003203504),
+            ]),
+        ),
+    ];
+    let mut e = curved_case(terms, &["g", "p"], Activation::Prod);
+    let got = eval1(&mut e, 5.5 * (1.0 - 0.662968870005977));
+    assert!((got - 4.962391540066978).abs() < 1e-8, "{got}");
+}
