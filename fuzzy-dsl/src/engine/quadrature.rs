@@ -157,6 +157,12 @@ fn adapt_from(
 
 /// Embedded pair: accept the high-order estimate where the low-order one
 /// agrees with it, else bisect.
+///
+/// For an integrand analytic on the interval the error of an n-node
+/// Gauss–Legendre rule falls like ρ^(-2n) (ρ: the Bernstein ellipse of
+/// analyticity), so the 16-node error is about the square of the 8-node
+/// error `d = |G16 − G8|` relative to the integral `I`: d²/I. The estimate
+/// is accepted when `d ≤ tol`, or when d²/I is below a hundredth of `tol`.
 #[allow(clippy::too_many_arguments)]
 fn smooth(
     f: &mut dyn FnMut(f64) -> f64,
@@ -171,10 +177,13 @@ fn smooth(
     let h = rule_integrate(f, a, b, hi);
     let l = rule_integrate(f, a, b, lo);
     let m = 0.5 * (a + b);
+    let (d0, d1) = ((h.0 - l.0).abs(), (h.1 - l.1).abs() / xscale);
+    let squared = 0.01 * tol * h.0.abs();
     if depth == 0
         || m <= a
         || m >= b
-        || ((h.0 - l.0).abs() <= tol && (h.1 - l.1).abs() <= tol * xscale)
+        || (d0 <= tol && d1 <= tol)
+        || (d0 * d0 <= squared && d1 * d1 <= squared)
     {
         return h;
     }

@@ -798,17 +798,28 @@ fn curved_cog_meets_the_relative_tolerance_in_closed_form() {
             rule(is("x", "hi"), vec![then("y", "b")]),
         ])],
     );
-    let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
-    for x in [0.5, 1.0, 3.0, 5.0, 7.7, 9.9] {
-        let (ha, hb) = (1.0 - x / 10.0, x / 10.0);
-        let (aa, ab) = (clipped_cosine_area(3.0, ha), clipped_cosine_area(4.0, hb));
-        let want = (2.5 * aa + 7.0 * ab) / (aa + ab);
-        let got = eval1(&mut e, x);
-        assert!(
-            (got - want).abs() <= 1e-9 * want.abs(),
-            "x={x}: {got} vs closed form {want} (relative error {:.2e})",
-            (got - want).abs() / want.abs()
-        );
+    // Disjoint supports: every S-norm with s(a, 0) = a gives the same
+    // aggregate (MAX sweeps piece by piece, the others integrate it whole).
+    for accu in [
+        SNorm::Max,
+        SNorm::ProbabilisticSum,
+        SNorm::EinsteinSum,
+        SNorm::BoundedSum,
+    ] {
+        let mut f = f.clone();
+        f.rule_blocks[0].accu = Some(accu);
+        let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+        for x in [0.5, 1.0, 3.0, 5.0, 7.7, 9.9] {
+            let (ha, hb) = (1.0 - x / 10.0, x / 10.0);
+            let (aa, ab) = (clipped_cosine_area(3.0, ha), clipped_cosine_area(4.0, hb));
+            let want = (2.5 * aa + 7.0 * ab) / (aa + ab);
+            let got = eval1(&mut e, x);
+            assert!(
+                (got - want).abs() <= 1e-9 * want.abs(),
+                "{accu:?} x={x}: {got} vs closed form {want} (relative error {:.2e})",
+                (got - want).abs() / want.abs()
+            );
+        }
     }
 }
 
