@@ -289,6 +289,20 @@ fn quadrature(
             _ => continue,
         };
         let term = &o.terms[a.term as usize];
+        let before = s.cum.len();
+        if term.level_crossings(level, &mut s.cum) {
+            // Closed form: keep the crossings inside the range.
+            let mut j = before;
+            for i in before..s.cum.len() {
+                let x = s.cum[i];
+                if x > o.lo && x < o.hi {
+                    s.cum[j] = x;
+                    j += 1;
+                }
+            }
+            s.cum.truncate(j);
+            continue;
+        }
         let mut g = |x: f64| term.eval(x, 0.0, vars) - level;
         let span = o.hi - o.lo;
         for w in s.brk.windows(2) {

@@ -547,6 +547,23 @@ impl Mf {
     }
 
     /// Points where the shape has a kink or a jump (for the adaptive quadrature).
+    /// Pushes every x where the term crosses `level`, when that is known in
+    /// closed form (a Gaussian: `mean ± σ·√(−2·ln(level / height))`); `false`
+    /// when the crossings have to be searched for.
+    pub(crate) fn level_crossings(&self, level: f64, out: &mut Vec<f64>) -> bool {
+        match self.shape {
+            Shape::Gaussian { mean, sigma } if self.height > 0.0 && sigma.is_finite() => {
+                let r = level / self.height;
+                if r > 0.0 && r < 1.0 {
+                    let d = sigma.abs() * (-2.0 * r.ln()).sqrt();
+                    out.extend([mean - d, mean + d]);
+                }
+                true
+            }
+            _ => false,
+        }
+    }
+
     pub(crate) fn kinks(&self, out: &mut Vec<f64>) {
         if let Some(k) = self.knots() {
             out.extend(k.iter().map(|p| p.0));

@@ -960,3 +960,29 @@ fn curved_cog_finds_a_narrow_peak_between_samples() {
     let got = eval1(&mut e, 5.5 * (1.0 - 0.662968870005977));
     assert!((got - 4.962391540066978).abs() < 1e-8, "{got}");
 }
+
+#[test]
+fn clipped_gaussians_agree_between_the_max_sweep_and_the_generic_path() {
+    // One fired Gaussian per output: every S-norm gives the same aggregate.
+    // Under MAX the clipping ends are found by the switch search, under ASUM
+    // in closed form: two independent routes to the same COG.
+    for (mean, sigma) in [(3.0, 0.7), (0.5, 2.0), (9.0, 0.2), (5.0, 4.0)] {
+        let g = || {
+            vec![
+                term("g", Membership::Gaussian { mean, sigma }),
+                tri("t", 20.0, 21.0, 22.0),
+            ]
+        };
+        let mut max = curved_case(g(), &["g"], Activation::Min);
+        let mut f_asum = max.clone();
+        f_asum.outs[0].agg = SNorm::ProbabilisticSum;
+        f_asum.outs[0].accu = Some(SNorm::ProbabilisticSum);
+        for x in [0.0, 0.3, 1.5, 4.0, 5.4] {
+            let (a, b) = (eval1(&mut max, x), eval1(&mut f_asum, x));
+            assert!(
+                (a - b).abs() <= 1e-10 * a.abs().max(1.0),
+                "N({mean}, {sigma}) x={x}: MAX {a} vs ASUM {b}"
+            );
+        }
+    }
+}
