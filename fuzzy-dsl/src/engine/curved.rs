@@ -20,7 +20,7 @@
 //! peak) is not resolved.
 
 use super::compile::{Act, OutVar};
-use super::defuzz::act_tnorm;
+use super::defuzz::{act_tnorm, keep_inside};
 use super::membership::Vars;
 use super::norms::tnorm;
 use super::quadrature::{integrate, GaussRule, Quad};
@@ -337,15 +337,7 @@ pub(crate) fn max_centroid(
     for a in acts {
         let before = brk.len();
         o.terms[a.term as usize].kinks(brk);
-        let mut j = before;
-        for i in before..brk.len() {
-            let x = brk[i];
-            if x > o.lo && x < o.hi {
-                brk[j] = x;
-                j += 1;
-            }
-        }
-        brk.truncate(j);
+        keep_inside(brk, before, o.lo, o.hi);
     }
     brk.sort_unstable_by(f64::total_cmp);
     brk.dedup();

@@ -250,16 +250,7 @@ fn quadrature(
             s.spans.push((0, 0));
             let before = s.brk.len();
             o.terms[t].kinks(&mut s.brk);
-            // Keep only the kinks inside the range.
-            let mut j = before;
-            for i in before..s.brk.len() {
-                let x = s.brk[i];
-                if x > o.lo && x < o.hi {
-                    s.brk[j] = x;
-                    j += 1;
-                }
-            }
-            s.brk.truncate(j);
+            keep_inside(&mut s.brk, before, o.lo, o.hi);
         } else {
             pl::activate(term, a.w, a.act, &mut s.a);
             let start = s.arena.len();
@@ -291,16 +282,7 @@ fn quadrature(
         let term = &o.terms[a.term as usize];
         let before = s.cum.len();
         if term.level_crossings(level, &mut s.cum) {
-            // Closed form: keep the crossings inside the range.
-            let mut j = before;
-            for i in before..s.cum.len() {
-                let x = s.cum[i];
-                if x > o.lo && x < o.hi {
-                    s.cum[j] = x;
-                    j += 1;
-                }
-            }
-            s.cum.truncate(j);
+            keep_inside(&mut s.cum, before, o.lo, o.hi);
             continue;
         }
         let mut g = |x: f64| term.eval(x, 0.0, vars) - level;
@@ -365,6 +347,19 @@ fn quadrature(
         IntegralKind::Rm => g.maxima(&mut f).1,
         IntegralKind::Mm => g.maxima(&mut f).2,
     }
+}
+
+/// Drops the points of `v[from..]` that are not strictly inside `(lo, hi)`.
+pub(crate) fn keep_inside(v: &mut Vec<f64>, from: usize, lo: f64, hi: f64) {
+    let mut j = from;
+    for i in from..v.len() {
+        let x = v[i];
+        if x > lo && x < hi {
+            v[j] = x;
+            j += 1;
+        }
+    }
+    v.truncate(j);
 }
 
 /// Pushes the sign changes of `g` on `[a, b]`: `n` samples, a sample

@@ -548,10 +548,19 @@ impl Mf {
 
     /// Points where the shape has a kink or a jump (for the adaptive quadrature).
     /// Pushes every x where the term crosses `level`, when that is known in
-    /// closed form (a Gaussian: `mean ± σ·√(−2·ln(level / height))`); `false`
-    /// when the crossings have to be searched for.
+    /// closed form (a Gaussian: `mean ± σ·√(−2·ln(level / height))`, a
+    /// Cosine: `center ± width/2π · acos(2·level/height − 1)`); `false` when
+    /// the crossings have to be searched for.
     pub(crate) fn level_crossings(&self, level: f64, out: &mut Vec<f64>) -> bool {
         match self.shape {
+            Shape::Cosine { center, width } if self.height > 0.0 && width > 0.0 => {
+                let r = level / self.height;
+                if r > 0.0 && r < 1.0 {
+                    let d = width / std::f64::consts::TAU * (2.0 * r - 1.0).acos();
+                    out.extend([center - d, center + d]);
+                }
+                true
+            }
             Shape::Gaussian { mean, sigma } if self.height > 0.0 && sigma.is_finite() => {
                 let r = level / self.height;
                 if r > 0.0 && r < 1.0 {
