@@ -12,9 +12,10 @@
 //! (Illinois) to full precision. Each piece is checked again at its ends and
 //! middle before it is integrated; a piece whose state still changes inside
 //! after 48 such splits is integrated as a whole aggregate by the adaptive
-//! rule. A flat piece then integrates in closed form and a smooth piece with
-//! the embedded Gauss–Legendre pair of [`super::quadrature`], evaluating only
-//! its own term. A change of the highest activation that starts and ends
+//! rule. A flat piece then integrates in closed form, and so does a smooth
+//! piece of a Cosine term; other smooth pieces use the embedded
+//! Gauss–Legendre pair of [`super::quadrature`], evaluating only their own
+//! term. A change of the highest activation that starts and ends
 //! between two samples without showing in the values at the samples or at a
 //! peak (a term crossing above the highest one and back away from its own
 //! peak) is not resolved.
@@ -314,8 +315,21 @@ fn piece(
         acc.0 += act.w * (b - a);
         acc.1 += act.w * 0.5 * (b - a) * (a + b);
     } else {
-        let mut f = |x: f64| value(o, act, x, vars).0;
-        let (ia, im) = integrate(&mut f, a, b, Quad::Smooth(hi, lo), scale, xs);
+        // Unclipped, the piece is μ (MIN) or w·μ (PROD): in closed form
+        // where the term's family has one.
+        let factor = match act.act {
+            Activation::Min => Some(1.0),
+            Activation::Prod => Some(act.w),
+            _ => None,
+        };
+        let closed = factor.and_then(|k| {
+            let (ia, im) = o.terms[act.term as usize].area_moment(a, b)?;
+            Some((k * ia, k * im))
+        });
+        let (ia, im) = closed.unwrap_or_else(|| {
+            let mut f = |x: f64| value(o, act, x, vars).0;
+            integrate(&mut f, a, b, Quad::Smooth(hi, lo), scale, xs)
+        });
         acc.0 += ia;
         acc.1 += im;
     }
@@ -345,23 +359,27 @@ pub(crate) fn max_centroid(
     extra.clear();
     let mut scale = 0.0;
     let span = o.hi - o.lo;
+    // Two sample buffers, swapped rather than copied; a window starts with
+    // the values at the end of the previous one (the same point).
+    let mut bufs = [[0.0f64; MAXK]; 2];
+    let (first, second) = bufs.split_at_mut(1);
+    let (mut va, mut vb) = (&mut first[0], &mut second[0]);
+    let (mut sp, mut vp) = values(o, acts, brk[0], vars, va);
     for w in brk.windows(2) {
         let (a, b) = (w[0], w[1]);
         let n = ((SAMPLES * (b - a) / span).ceil() as usize).max(MIN_SAMPLES);
         let dx = (b - a) / n as f64;
-        let mut va = [0.0f64; MAXK];
-        let mut vb = [0.0f64; MAXK];
-        let (mut sp, v0) = values(o, acts, a, vars, &mut va);
-        scale += v0.abs() * dx;
+        scale += vp.abs() * dx;
         let mut xp = a;
         for k in 1..=n {
             let x = if k == n { b } else { a + k as f64 * dx };
-            let (st, v) = values(o, acts, x, vars, &mut vb);
+            let (st, v) = values(o, acts, x, vars, vb);
             scale += v.abs() * dx;
-            scan(o, acts, vars, (xp, sp, &va), (x, st, &vb), REFINE, extra);
+            scan(o, acts, vars, (xp, sp, va), (x, st, vb), REFINE, extra);
             sp = st;
+            vp = v;
             xp = x;
-            va = vb;
+            std::mem::swap(&mut va, &mut vb);
         }
     }
     if !extra.is_empty() {

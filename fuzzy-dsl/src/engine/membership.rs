@@ -573,6 +573,31 @@ impl Mf {
         }
     }
 
+    /// `(∫μ, ∫x·μ)` over `[a, b]` in closed form, for the families that have
+    /// one (a Cosine: the antiderivatives of `½(1 + cos k(x − c))`); `None`
+    /// for the others, which are integrated numerically.
+    pub(crate) fn area_moment(&self, a: f64, b: f64) -> Option<(f64, f64)> {
+        match self.shape {
+            Shape::Cosine { center, width } if width > 0.0 && width.is_finite() => {
+                // Zero outside its support.
+                let (lo, hi) = (a.max(center - 0.5 * width), b.min(center + 0.5 * width));
+                if hi <= lo {
+                    return Some((0.0, 0.0));
+                }
+                let k = std::f64::consts::TAU / width;
+                let f = |x: f64| {
+                    let (s, c) = (k * (x - center)).sin_cos();
+                    (x + s / k, 0.5 * x * x + x * s / k + c / (k * k))
+                };
+                let (f1, g1) = f(hi);
+                let (f0, g0) = f(lo);
+                let h = 0.5 * self.height;
+                Some((h * (f1 - f0), h * (g1 - g0)))
+            }
+            _ => None,
+        }
+    }
+
     pub(crate) fn kinks(&self, out: &mut Vec<f64>) {
         if let Some(k) = self.knots() {
             out.extend(k.iter().map(|p| p.0));

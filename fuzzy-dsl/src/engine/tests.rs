@@ -800,25 +800,32 @@ fn curved_cog_meets_the_relative_tolerance_in_closed_form() {
     );
     // Disjoint supports: every S-norm with s(a, 0) = a gives the same
     // aggregate (MAX sweeps piece by piece, the others integrate it whole).
-    for accu in [
-        SNorm::Max,
-        SNorm::ProbabilisticSum,
-        SNorm::EinsteinSum,
-        SNorm::BoundedSum,
-    ] {
-        let mut f = f.clone();
-        f.rule_blocks[0].accu = Some(accu);
-        let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
-        for x in [0.5, 1.0, 3.0, 5.0, 7.7, 9.9] {
-            let (ha, hb) = (1.0 - x / 10.0, x / 10.0);
-            let (aa, ab) = (clipped_cosine_area(3.0, ha), clipped_cosine_area(4.0, hb));
-            let want = (2.5 * aa + 7.0 * ab) / (aa + ab);
-            let got = eval1(&mut e, x);
-            assert!(
-                (got - want).abs() <= 1e-9 * want.abs(),
-                "{accu:?} x={x}: {got} vs closed form {want} (relative error {:.2e})",
-                (got - want).abs() / want.abs()
-            );
+    // PROD scales a whole cosine, of area width/2, by its degree.
+    for act in [Activation::Min, Activation::Prod] {
+        for accu in [
+            SNorm::Max,
+            SNorm::ProbabilisticSum,
+            SNorm::EinsteinSum,
+            SNorm::BoundedSum,
+        ] {
+            let mut f = f.clone();
+            f.rule_blocks[0].accu = Some(accu);
+            f.rule_blocks[0].act = Some(act);
+            let mut e = Engine::compile(&f, &EngineOptions::default()).unwrap();
+            for x in [0.5, 1.0, 3.0, 5.0, 7.7, 9.9] {
+                let (ha, hb) = (1.0 - x / 10.0, x / 10.0);
+                let (aa, ab) = match act {
+                    Activation::Min => (clipped_cosine_area(3.0, ha), clipped_cosine_area(4.0, hb)),
+                    _ => (ha * 1.5, hb * 2.0),
+                };
+                let want = (2.5 * aa + 7.0 * ab) / (aa + ab);
+                let got = eval1(&mut e, x);
+                assert!(
+                    (got - want).abs() <= 1e-9 * want.abs(),
+                    "{act:?} {accu:?} x={x}: {got} vs closed form {want} (relative error {:.2e})",
+                    (got - want).abs() / want.abs()
+                );
+            }
         }
     }
 }
