@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DistanceSensor" guid="{aea09c3e-dd0c-27ff-e110-7764543ddf15}" description="Three distance rays against segment obstacles, with the sensor memory" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DistanceSensor" guid="{91f1fb37-c12c-b65d-6ecb-8361573725ff}" description="Three distance rays against segment obstacles, with the sensor memory" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DistanceSensor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -76,7 +76,7 @@
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="m_front" valueReference="14" description="Front reading after the sensor memory" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_front" valueReference="14" description="Front reading after the sensor memory, lowered to the distance ahead of a side point in the body&apos;s swept corridor (the controller&apos;s input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 16 -->

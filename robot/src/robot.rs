@@ -162,7 +162,7 @@ impl Robot {
             state.travel,
             &mut sig.memory,
         );
-        let [left, front, right] = c.sensors.group(&sig.memory);
+        let [left, front, right] = c.sensors.controller_view(&sig.memory, c.kinematics.radius);
         sig.bearing = position_direction(&state.pose, target[0], target[1]);
         sig.nav = NavInput {
             left,

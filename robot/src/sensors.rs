@@ -11,6 +11,11 @@ use crate::kinematics::Pose;
 use crate::obstacles::ObstacleMap;
 use serde::{Deserialize, Serialize};
 
+/// Lateral margin beyond the body radius, cm: a side ray's point closer than
+/// `radius + CORRIDOR_MARGIN` to the line of travel lies in the body's swept
+/// corridor, so [`SensorParams::controller_view`] reports it as ahead.
+pub const CORRIDOR_MARGIN: f64 = 3.0;
+
 /// Parameters of the distance sensors.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -83,6 +88,27 @@ impl SensorParams {
                 1
             };
             g[k] = g[k].min(*r);
+        }
+        g
+    }
+}
+
+impl SensorParams {
+    /// The controller's (left, front, right) from per-ray readings (after the sensor
+    /// memory) for a body of `radius` cm: [`Self::group`], except that a ray at angle
+    /// `a` (|a| < 90°) reading `m` with `m·|sin a| < radius + CORRIDOR_MARGIN` sees a
+    /// point inside the body's swept corridor, so the front is lowered to that
+    /// point's distance ahead, `m·cos a`. Without this, a wall end met at a shallow
+    /// angle is only "close on one side" and the robot bends away too gently: it
+    /// clips the end after the end slips between the rays.
+    pub fn controller_view(&self, readings: &[f64], radius: f64) -> [f64; 3] {
+        let mut g = self.group(readings);
+        let corridor = radius + CORRIDOR_MARGIN;
+        for (m, a) in readings.iter().zip(&self.angles_deg) {
+            let (sin, cos) = a.to_radians().sin_cos();
+            if cos > 1e-9 && m * sin.abs() < corridor {
+                g[1] = g[1].min(m * cos);
+            }
         }
         g
     }
@@ -182,6 +208,32 @@ mod tests {
         };
         p.measure(&ObstacleMap::default(), &[disc], &Pose::default(), &mut out);
         assert!(near(&out, &[30.0, 20.0, 30.0]), "{out:?}");
+    }
+
+    #[test]
+    fn a_side_point_in_the_swept_corridor_counts_as_ahead() {
+        let p = SensorParams::default();
+        // Left ray reads 14: the point is 7 cm to the side (< 5 + 3), 12.12 ahead.
+        let v = p.controller_view(&[14.0, 30.0, 30.0], 5.0);
+        assert_eq!(v[0], 14.0);
+        assert!(
+            (v[1] - 14.0 * 30f64.to_radians().cos()).abs() < 1e-9,
+            "{v:?}"
+        );
+        assert_eq!(v[2], 30.0);
+        // Right ray reads 17: 8.5 cm to the side, outside the corridor.
+        assert_eq!(
+            p.controller_view(&[30.0, 25.0, 17.0], 5.0),
+            [30.0, 25.0, 17.0]
+        );
+        // A nearer front reading wins.
+        assert_eq!(p.controller_view(&[30.0, 6.0, 10.0], 5.0)[1], 6.0);
+        // A ray at 90° never sees ahead.
+        let q = SensorParams {
+            angles_deg: vec![-90.0, 0.0],
+            range: 30.0,
+        };
+        assert_eq!(q.controller_view(&[2.0, 30.0], 5.0), [2.0, 30.0, 30.0]);
     }
 
     #[test]

@@ -285,26 +285,28 @@ fn leader_and_follower_cross_unseen_sparse_fields() {
 }
 
 /// A second, disjoint range, not looked at while making the track the default.
-/// The leader's own navigation controller fails on 3 of these fields by itself
-/// (32017, 32021 and 32027: a wall end between its rays), so the pair can fail
-/// there too; the follower must add no failure of its own.
+/// The leader's navigation controller alone used to fail on 3 of these fields
+/// (32017, 32021 and 32027: a wall end met at a shallow angle slipped between its
+/// rays and the body clipped it); those failures led to the swept-corridor front of
+/// `SensorParams::controller_view` and the near-target turn (rules 29-30 of
+/// `rules/navigation.fcl`), so the range is no longer unseen. Now every field is
+/// crossed by the leader alone and by the pair.
 #[test]
-fn the_follower_adds_no_failure_on_a_second_seed_range() {
+fn leader_and_follower_cross_a_second_seed_range() {
     let [solo_failed, track_failed, _] = compare_on(32_000..32_040);
-    let added: Vec<u64> = track_failed
-        .iter()
-        .copied()
-        .filter(|s| !solo_failed.contains(s))
-        .collect();
     assert!(
-        added.is_empty(),
-        "the pair fails where the leader alone arrives: seeds {added:?}"
+        solo_failed.is_empty(),
+        "the leader alone fails {solo_failed:?}"
     );
-    assert!(solo_failed.len() <= 3, "leader alone fails {solo_failed:?}");
+    assert!(
+        track_failed.is_empty(),
+        "leader + follower fail on seeds {track_failed:?}"
+    );
 }
 
 /// Two more ranges of 100 fields each: the pair fails only where the leader alone
-/// fails.
+/// fails, and the leader alone arrives on at least 98 of each (2 failures each
+/// remain, a wall end met head-on between the rays).
 #[test]
 fn the_follower_adds_no_failure_on_200_more_fields() {
     for seeds in [33_000..33_100u64, 34_000..34_100] {
@@ -321,6 +323,7 @@ fn the_follower_adds_no_failure_on_200_more_fields() {
             .filter(|s| !solo_failed.contains(s))
             .collect();
         assert!(added.is_empty(), "{seeds:?}: the follower adds {added:?}");
+        assert!(solo >= 98, "{seeds:?}: the leader alone only {solo}/{n}");
     }
 }
 

@@ -6,7 +6,7 @@ use crate::meta::{ModelInfo, Value, VarType, Variable};
 use crate::model::{Log, Model, ModelError};
 use crate::registry::ModelKind;
 use crate::values::Values;
-use robot::kinematics::Pose;
+use robot::kinematics::{KinematicsParams, Pose};
 use robot::memory::{MemoryParams, MemoryState};
 use robot::obstacles::ObstacleMap;
 use robot::robot::wheel_travel;
@@ -116,7 +116,7 @@ pub fn info() -> ModelInfo {
             .depends(&pose),
         Variable::output(M_FRONT, "m_front", VarType::Real)
             .unit("cm")
-            .doc("Front reading after the sensor memory")
+            .doc("Front reading after the sensor memory, lowered to the distance ahead of a side point in the body's swept corridor (the controller's input)")
             .depends(&pose),
         Variable::output(M_RIGHT, "m_right", VarType::Real)
             .unit("cm")
@@ -190,11 +190,16 @@ impl DistanceSensor {
         {
             v.set_real(out, raw[i]);
         }
+        // The controller's view: the front also shows side points in the body's
+        // swept corridor (the default body radius), as in `robot::Robot::control`.
+        let view = self
+            .sensors
+            .controller_view(&mem, KinematicsParams::default().radius);
         for (i, out) in [vr::M_LEFT, vr::M_FRONT, vr::M_RIGHT]
             .into_iter()
             .enumerate()
         {
-            v.set_real(out, mem[i]);
+            v.set_real(out, view[i]);
         }
     }
 }
