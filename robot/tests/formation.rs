@@ -273,15 +273,7 @@ fn compare_on(seeds: std::ops::Range<u64>) -> [Vec<u64>; 3] {
 /// collision, on every one.
 #[test]
 fn leader_and_follower_cross_unseen_sparse_fields() {
-    let [solo_failed, track_failed, _] = compare_on(31_000..31_040);
-    assert!(
-        solo_failed.is_empty(),
-        "the leader alone fails {solo_failed:?}"
-    );
-    assert!(
-        track_failed.is_empty(),
-        "leader + follower fail on seeds {track_failed:?}"
-    );
+    assert_every_field_crossed(31_000..31_040);
 }
 
 /// A second, disjoint range, not looked at while making the track the default.
@@ -293,7 +285,13 @@ fn leader_and_follower_cross_unseen_sparse_fields() {
 /// crossed by the leader alone and by the pair.
 #[test]
 fn leader_and_follower_cross_a_second_seed_range() {
-    let [solo_failed, track_failed, _] = compare_on(32_000..32_040);
+    assert_every_field_crossed(32_000..32_040);
+}
+
+/// The leader alone and the pair (default configuration) both arrive, without
+/// collision, on every field of `seeds`.
+fn assert_every_field_crossed(seeds: std::ops::Range<u64>) {
+    let [solo_failed, track_failed, _] = compare_on(seeds);
     assert!(
         solo_failed.is_empty(),
         "the leader alone fails {solo_failed:?}"
