@@ -566,7 +566,7 @@ proptest! {
                 let tol = match (jumps, cfg!(debug_assertions)) {
                     (true, false) => 2e-5,
                     (true, true) => 2e-4,
-                    (false, false) => 1e-6,
+                    (false, false) => 1e-9,
                     (false, true) => 1e-5,
                 } * (HI - LO);
                 prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");

@@ -82,6 +82,10 @@ pub(crate) struct OutVar {
     pub singles: Option<Singles>,
     /// Knot-union tables for the MAX sweep (when every term is PL).
     pub grid: Option<Grid>,
+    /// Per term: the points between which it is monotone
+    /// ([`super::monotone`]); `None` when some term has none (or the range
+    /// is not finite), and for all-PL outputs, which never need them.
+    pub mono: Option<Vec<super::monotone::Monotone>>,
     /// Fired conclusions of the current evaluation (capacity reserved).
     pub acts: Vec<Act>,
     /// Per term: aggregated activation degree, read by chained antecedents.
@@ -318,6 +322,17 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
             cap_brk = cap_brk.max(sg.xs.len() + 4);
         }
         let grid = if all_pl { Grid::build(&pl) } else { None };
+        let mono = if all_pl {
+            None
+        } else {
+            terms
+                .iter()
+                .map(|t| super::monotone::Monotone::of(t, lo, hi))
+                .collect::<Option<Vec<_>>>()
+        };
+        let mono_points = mono
+            .as_ref()
+            .map_or(0, |m| m.iter().map(|t| t.points.len()).max().unwrap_or(0));
         if let Some(g) = &grid {
             cap_pl = cap_pl.max(g.cap);
         }
@@ -340,7 +355,7 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
         };
         cap_pl = cap_pl.max((bound + 16).min(1 << 20));
         let kinks_per_term = 8usize;
-        cap_brk = cap_brk.max(v_all + n_acts * kinks_per_term + 4);
+        cap_brk = cap_brk.max(v_all + n_acts * kinks_per_term.max(mono_points + 2) + 4);
         cap_terms = cap_terms.max(terms.len());
         let deg = vec![0.0; terms.len()];
         outs.push(OutVar {
@@ -358,6 +373,7 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
             all_pl,
             singles,
             grid,
+            mono,
             acts: Vec::with_capacity(n_acts),
             deg,
         });

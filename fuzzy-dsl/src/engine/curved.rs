@@ -24,7 +24,7 @@ use super::compile::{Act, OutVar};
 use super::defuzz::{act_tnorm, keep_inside};
 use super::membership::Vars;
 use super::norms::tnorm;
-use super::quadrature::{integrate, GaussRule, Quad};
+use super::quadrature::{integrate, integrate_smooth_from, rule_integrate, GaussRule, Quad};
 use crate::model::Activation;
 
 /// Samples over the whole range for locating switches (spread over the
@@ -65,20 +65,28 @@ fn state(o: &OutVar, acts: &[Act], x: f64, vars: Vars<'_>) -> (State, f64) {
     (best, bv)
 }
 
-/// A root of `g` in `[a, b]` with `g(a)·g(b) < 0` (Illinois method).
+/// A root of `g` in `[a, b]` with `g(a)·g(b) < 0` (Illinois method), to
+/// within `xtol`.
+///
+/// The aggregate is continuous across a switch between two continuous
+/// pieces, so an error δ in the switch's position changes the integrals by
+/// O(δ²); `xtol` is set far below what the quadrature tolerance needs. It
+/// also ends the search where rounding noise in `g` would stall it.
 fn illinois(
     g: &mut dyn FnMut(f64) -> f64,
-    mut a: f64,
-    mut b: f64,
-    mut ga: f64,
-    mut gb: f64,
+    (mut a, mut b): (f64, f64),
+    (mut ga, mut gb): (f64, f64),
+    xtol: f64,
 ) -> f64 {
     let mut side = 0i32;
     for _ in 0..100 {
         let c = (a * gb - b * ga) / (gb - ga);
         let c = if c > a && c < b { c } else { 0.5 * (a + b) };
+        if b - a <= xtol {
+            return c;
+        }
         let gc = g(c);
-        if gc == 0.0 || (b - a) <= 4.0 * f64::EPSILON * a.abs().max(b.abs()) {
+        if gc == 0.0 {
             return c;
         }
         if (gc < 0.0) == (gb < 0.0) {
@@ -99,6 +107,9 @@ fn illinois(
     }
     0.5 * (a + b)
 }
+
+/// Switch points are solved to this fraction of the range.
+const X_TOL: f64 = 1e-13;
 
 /// Activations tracked per sample for the close-call test.
 const MAXK: usize = 64;
@@ -150,10 +161,25 @@ fn close_call(acts: &[Act], l: &[f64; MAXK], r: &[f64; MAXK], w: usize) -> bool 
     })
 }
 
+/// Whether, where the highest activation changes from `wa` (left) to `wb`
+/// (right), a third activation could be highest somewhere in between: its
+/// larger end value reaches the largest smaller end value of any
+/// activation, a lower bound of the aggregate on the interval when every
+/// activation is monotone there.
+fn third_party(acts: &[Act], l: &[f64; MAXK], r: &[f64; MAXK], wa: usize, wb: usize) -> bool {
+    let n = acts.len().min(MAXK);
+    let floor = (0..n)
+        .map(|i| l[i].min(r[i]))
+        .fold(f64::NEG_INFINITY, f64::max);
+    (0..n).any(|i| i != wa && i != wb && l[i].max(r[i]) > floor)
+}
+
 type Sample<'a> = (f64, State, &'a [f64; MAXK]);
 
 /// Records the switches between two samples: solved directly when the
-/// states differ, or after halving a close call.
+/// states differ and only the two winners can be involved, after halving
+/// the interval when a close call or a third activation could hide another
+/// change.
 fn scan(
     o: &OutVar,
     acts: &[Act],
@@ -163,30 +189,33 @@ fn scan(
     refine: u32,
     extra: &mut Vec<f64>,
 ) {
-    if sa == sb {
-        if refine > 0 && close_call(acts, va, vb, sa.winner) {
-            let xm = 0.5 * (xa + xb);
-            let mut vm = [0.0f64; MAXK];
-            let (sm, _) = values(o, acts, xm, vars, &mut vm);
-            scan(
-                o,
-                acts,
-                vars,
-                (xa, sa, va),
-                (xm, sm, &vm),
-                refine - 1,
-                extra,
-            );
-            scan(
-                o,
-                acts,
-                vars,
-                (xm, sm, &vm),
-                (xb, sb, vb),
-                refine - 1,
-                extra,
-            );
-        }
+    let suspect = if sa == sb {
+        close_call(acts, va, vb, sa.winner)
+    } else {
+        third_party(acts, va, vb, sa.winner, sb.winner)
+    };
+    if refine > 0 && suspect {
+        let xm = 0.5 * (xa + xb);
+        let mut vm = [0.0f64; MAXK];
+        let (sm, _) = values(o, acts, xm, vars, &mut vm);
+        scan(
+            o,
+            acts,
+            vars,
+            (xa, sa, va),
+            (xm, sm, &vm),
+            refine - 1,
+            extra,
+        );
+        scan(
+            o,
+            acts,
+            vars,
+            (xm, sm, &vm),
+            (xb, sb, vb),
+            refine - 1,
+            extra,
+        );
         return;
     }
     // Several changes may fall between two samples: after each one, look
@@ -198,7 +227,7 @@ fn scan(
         }
         let r = switch_point(o, acts, vars, from, xb, s_from, sb);
         extra.push(r);
-        let probe = r + (xb - r) * 1e-9;
+        let probe = r + ((xb - r) * 1e-9).max(X_TOL * (o.hi - o.lo));
         if probe >= xb {
             break;
         }
@@ -222,11 +251,18 @@ fn switch_point(
 ) -> f64 {
     let cur = &acts[sa.winner];
     let mut best = f64::INFINITY;
+    let xtol = X_TOL * (o.hi - o.lo);
     if cur.act == Activation::Min {
         let mut g = |x: f64| o.terms[cur.term as usize].eval(x, 0.0, vars) - cur.w;
         let (ga, gb) = (g(a), g(b));
         if ga * gb < 0.0 {
-            best = best.min(illinois(&mut g, a, b, ga, gb));
+            best = best.min(illinois(&mut g, (a, b), (ga, gb), xtol));
+        } else if ga == 0.0 && sa.clipped {
+            // Leaves its clipping level right at `a` (a closed-form
+            // crossing is a breakpoint; rounding puts it on either side).
+            best = a;
+        } else if gb == 0.0 {
+            best = b;
         }
     }
     if sa.winner != sb.winner {
@@ -237,7 +273,9 @@ fn switch_point(
         // degree): the change lies to the right, so only a sign change counts.
         let (ga, gb) = (g(a), g(b));
         if ga * gb < 0.0 {
-            best = best.min(illinois(&mut g, a, b, ga, gb));
+            best = best.min(illinois(&mut g, (a, b), (ga, gb), xtol));
+        } else if gb == 0.0 {
+            best = best.min(b);
         }
     }
     if best.is_finite() {
@@ -246,7 +284,7 @@ fn switch_point(
     let (mut lo, mut hi) = (a, b);
     for _ in 0..200 {
         let m = 0.5 * (lo + hi);
-        if m <= lo || m >= hi {
+        if m <= lo || m >= hi || hi - lo <= xtol {
             break;
         }
         if state(o, acts, m, vars).0 == sa {
@@ -258,23 +296,54 @@ fn switch_point(
     0.5 * (lo + hi)
 }
 
-/// Adds `(∫μ, ∫xμ)` over `[a, b]` to `acc`, after checking that the state is
-/// the same near both ends and in the middle; when it is not, a switch was
-/// missed by the sampling: locate it and handle both halves.
-#[allow(clippy::too_many_arguments)]
-fn piece(
+/// How one piece between breakpoints is integrated (the first pass
+/// classifies the pieces and estimates their areas; the second integrates
+/// them to a tolerance set by the sum of those estimates).
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum CurvedPiece {
+    /// Integrated already (flat, zero or in closed form): `(∫μ, ∫xμ)`.
+    Done(f64, f64),
+    /// One activation's own curve on `[a, b]`, with its 8-node estimate.
+    Term {
+        a: f64,
+        b: f64,
+        act: u32,
+        est: (f64, f64),
+    },
+    /// The whole aggregate on `[a, b]`: a switch the sampling left
+    /// unresolved after every split; with its 8-node estimate.
+    Aggregate { a: f64, b: f64, est: (f64, f64) },
+}
+
+impl CurvedPiece {
+    /// The (estimated) area, for the tolerance.
+    fn area(&self) -> f64 {
+        match *self {
+            CurvedPiece::Done(a, _) => a,
+            CurvedPiece::Term { est, .. } | CurvedPiece::Aggregate { est, .. } => est.0,
+        }
+    }
+}
+
+/// Classifies `[a, b]` into `out`, after checking that the state is the
+/// same near both ends and in the middle; when it is not, a switch was
+/// missed by the sampling: locate it and classify both halves.
+fn classify(
     o: &OutVar,
     acts: &[Act],
     vars: Vars<'_>,
-    a: f64,
-    b: f64,
-    scale: f64,
-    xs: f64,
-    (hi, lo): (GaussRule<'_>, GaussRule<'_>),
-    acc: &mut (f64, f64),
+    (a, b): (f64, f64),
+    lo: GaussRule<'_>,
+    out: &mut Vec<CurvedPiece>,
     depth: u32,
 ) {
     if b <= a {
+        return;
+    }
+    if b - a <= X_TOL * (o.hi - o.lo) {
+        // A sliver between two switches solved to the same point.
+        let v = state(o, acts, 0.5 * (a + b), vars).1.max(0.0);
+        out.push(CurvedPiece::Done(v * (b - a), v * 0.5 * (b - a) * (a + b)));
         return;
     }
     let eps = 1e-9 * (b - a);
@@ -289,8 +358,8 @@ fn piece(
             switch_point(o, acts, vars, m, b - eps, sm, sb)
         };
         if r > a && r < b {
-            piece(o, acts, vars, a, r, scale, xs, (hi, lo), acc, depth - 1);
-            piece(o, acts, vars, r, b, scale, xs, (hi, lo), acc, depth - 1);
+            classify(o, acts, vars, (a, r), lo, out, depth - 1);
+            classify(o, acts, vars, (r, b), lo, out, depth - 1);
             return;
         }
     }
@@ -298,9 +367,8 @@ fn piece(
         // Out of depth with the state still changing inside: integrate the
         // aggregate itself with the adaptive rule rather than one term.
         let mut f = |x: f64| state(o, acts, x, vars).1.max(0.0);
-        let (ia, im) = integrate(&mut f, a, b, Quad::Adaptive(lo), scale, xs);
-        acc.0 += ia;
-        acc.1 += im;
+        let est = rule_integrate(&mut f, a, b, lo);
+        out.push(CurvedPiece::Aggregate { a, b, est });
         return;
     }
     // Zero at both ends and in the middle: taken as zero throughout, since
@@ -312,27 +380,70 @@ fn piece(
     }
     let act = &acts[sm.winner];
     if sm.clipped {
-        acc.0 += act.w * (b - a);
-        acc.1 += act.w * 0.5 * (b - a) * (a + b);
-    } else {
-        // Unclipped, the piece is μ (MIN) or w·μ (PROD): in closed form
-        // where the term's family has one.
-        let factor = match act.act {
-            Activation::Min => Some(1.0),
-            Activation::Prod => Some(act.w),
-            _ => None,
-        };
-        let closed = factor.and_then(|k| {
-            let (ia, im) = o.terms[act.term as usize].area_moment(a, b)?;
-            Some((k * ia, k * im))
-        });
-        let (ia, im) = closed.unwrap_or_else(|| {
+        out.push(CurvedPiece::Done(
+            act.w * (b - a),
+            act.w * 0.5 * (b - a) * (a + b),
+        ));
+        return;
+    }
+    // Unclipped, the piece is μ (MIN) or w·μ (PROD): in closed form where
+    // the term's family has one.
+    let factor = match act.act {
+        Activation::Min => Some(1.0),
+        Activation::Prod => Some(act.w),
+        _ => None,
+    };
+    let closed = factor.and_then(|k| {
+        let (ia, im) = o.terms[act.term as usize].area_moment(a, b)?;
+        Some((k * ia, k * im))
+    });
+    out.push(match closed {
+        Some((ia, im)) => CurvedPiece::Done(ia, im),
+        None => {
             let mut f = |x: f64| value(o, act, x, vars).0;
-            integrate(&mut f, a, b, Quad::Smooth(hi, lo), scale, xs)
-        });
+            CurvedPiece::Term {
+                a,
+                b,
+                act: sm.winner as u32,
+                est: rule_integrate(&mut f, a, b, lo),
+            }
+        }
+    });
+}
+
+/// `(∫μ, ∫xμ)` of the classified pieces; the sum of their areas (estimated
+/// where not yet known) sets the absolute tolerance.
+fn integrate_pieces(
+    o: &OutVar,
+    acts: &[Act],
+    vars: Vars<'_>,
+    pieces: &[CurvedPiece],
+    (hi, lo): (GaussRule<'_>, GaussRule<'_>),
+) -> (f64, f64) {
+    let scale = pieces.iter().map(|p| p.area().abs()).sum::<f64>();
+    let xs = o.lo.abs().max(o.hi.abs()).max(1.0);
+    let mut acc = (0.0, 0.0);
+    for p in pieces {
+        let (ia, im) = match *p {
+            CurvedPiece::Done(ia, im) => (ia, im),
+            CurvedPiece::Term { a, b, act, est } => {
+                let act = &acts[act as usize];
+                let mut f = |x: f64| value(o, act, x, vars).0;
+                if o.terms[act.term as usize].analytic_between_kinks() {
+                    integrate_smooth_from(&mut f, a, b, est, (hi, lo), scale, xs)
+                } else {
+                    integrate(&mut f, a, b, Quad::Adaptive(lo), scale, xs)
+                }
+            }
+            CurvedPiece::Aggregate { a, b, .. } => {
+                let mut f = |x: f64| state(o, acts, x, vars).1.max(0.0);
+                integrate(&mut f, a, b, Quad::Adaptive(lo), scale, xs)
+            }
+        };
         acc.0 += ia;
         acc.1 += im;
     }
+    acc
 }
 
 /// COG of `max_i ACT_i(μ_{t_i}(x), w_i)` over `[o.lo, o.hi]`.
@@ -342,42 +453,92 @@ pub(crate) fn max_centroid(
     vars: Vars<'_>,
     brk: &mut Vec<f64>,
     extra: &mut Vec<f64>,
-    hi: &[(f64, f64)],
-    lo: &[(f64, f64)],
+    pieces: &mut Vec<CurvedPiece>,
+    (hi, lo): (GaussRule<'_>, GaussRule<'_>),
 ) -> f64 {
     brk.clear();
     brk.push(o.lo);
     brk.push(o.hi);
+    // With every term's monotone pieces known, each activation is monotone
+    // between the breakpoints, so the breakpoints themselves are the
+    // samples (see `close_call`); otherwise sample the range as well.
+    let mono = o.mono.as_deref().filter(|_| acts.len() <= MAXK);
+    let mut jumps = false;
     for a in acts {
         let before = brk.len();
-        o.terms[a.term as usize].kinks(brk);
+        let term = &o.terms[a.term as usize];
+        match mono {
+            Some(m) => {
+                let t = &m[a.term as usize];
+                brk.extend_from_slice(&t.points);
+                jumps |= t.jumps;
+                if a.act == Activation::Min {
+                    term.level_crossings(a.w, brk);
+                }
+            }
+            None => term.kinks(brk),
+        }
         keep_inside(brk, before, o.lo, o.hi);
     }
     brk.sort_unstable_by(f64::total_cmp);
     brk.dedup();
+    // Where a term jumps, its value at the breakpoint is one side's limit:
+    // sample just inside each end of the window as well.
+    let jump_at = |x: f64| {
+        jumps
+            && mono.is_some_and(|m| {
+                acts.iter().any(|a| {
+                    m[a.term as usize].jumps
+                        && o.pl[a.term as usize]
+                            .windows(2)
+                            .any(|p| p[0].0 == x && p[1].0 == x)
+                })
+            })
+    };
     // Switch points.
     extra.clear();
-    let mut scale = 0.0;
     let span = o.hi - o.lo;
     // Two sample buffers, swapped rather than copied; a window starts with
     // the values at the end of the previous one (the same point).
     let mut bufs = [[0.0f64; MAXK]; 2];
     let (first, second) = bufs.split_at_mut(1);
     let (mut va, mut vb) = (&mut first[0], &mut second[0]);
-    let (mut sp, mut vp) = values(o, acts, brk[0], vars, va);
+    let (mut sp, _) = values(o, acts, brk[0], vars, va);
+    let mut xp = brk[0];
+    let mut inside = [0.0f64; 3];
     for w in brk.windows(2) {
         let (a, b) = (w[0], w[1]);
-        let n = ((SAMPLES * (b - a) / span).ceil() as usize).max(MIN_SAMPLES);
+        // The sample points after `a` in this window, ending with `b`.
+        let mut pts = 0;
+        let mut n = 1;
+        if mono.is_some() {
+            let eps = 1e-9 * (b - a);
+            if jump_at(a) {
+                inside[pts] = a + eps;
+                pts += 1;
+            }
+            if jump_at(b) {
+                inside[pts] = b - eps;
+                pts += 1;
+            }
+            inside[pts] = b;
+            pts += 1;
+        } else {
+            n = ((SAMPLES * (b - a) / span).ceil() as usize).max(MIN_SAMPLES);
+        }
         let dx = (b - a) / n as f64;
-        scale += vp.abs() * dx;
-        let mut xp = a;
-        for k in 1..=n {
-            let x = if k == n { b } else { a + k as f64 * dx };
-            let (st, v) = values(o, acts, x, vars, vb);
-            scale += v.abs() * dx;
+        let count = if mono.is_some() { pts } else { n };
+        for k in 1..=count {
+            let x = if mono.is_some() {
+                inside[k - 1]
+            } else if k == n {
+                b
+            } else {
+                a + k as f64 * dx
+            };
+            let (st, _) = values(o, acts, x, vars, vb);
             scan(o, acts, vars, (xp, sp, va), (x, st, vb), REFINE, extra);
             sp = st;
-            vp = v;
             xp = x;
             std::mem::swap(&mut va, &mut vb);
         }
@@ -388,11 +549,10 @@ pub(crate) fn max_centroid(
         brk.dedup();
     }
     // One smooth piece at a time.
-    let xs = o.lo.abs().max(o.hi.abs()).max(1.0);
-    let mut acc = (0.0, 0.0);
+    pieces.clear();
     for w in brk.windows(2) {
-        piece(o, acts, vars, w[0], w[1], scale, xs, (hi, lo), &mut acc, 48);
+        classify(o, acts, vars, (w[0], w[1]), lo, pieces, 48);
     }
-    let (area, moment) = acc;
+    let (area, moment) = integrate_pieces(o, acts, vars, pieces, (hi, lo));
     moment / area
 }

@@ -28,6 +28,8 @@ pub(crate) struct Scratch {
     pub deg_by: Vec<f64>,
     pub pieces: Vec<Piece>,
     pub ts: Vec<f64>,
+    /// Pieces of the curved MAX centroid.
+    pub curved: Vec<curved::CurvedPiece>,
 }
 
 impl Scratch {
@@ -45,6 +47,7 @@ impl Scratch {
             deg_by: vec![0.0; N_ACT * terms],
             pieces: Vec::with_capacity(N_ACT * terms),
             ts: Vec::with_capacity(N_ACT * terms + 2),
+            curved: Vec::with_capacity(2 * brk),
         }
     }
 }
@@ -230,7 +233,13 @@ fn quadrature(
         merge_max(o, s);
         if kind == IntegralKind::Cog {
             return curved::max_centroid(
-                o, &s.merged, vars, &mut s.brk, &mut s.cum, &gl[16], &gl[8],
+                o,
+                &s.merged,
+                vars,
+                &mut s.brk,
+                &mut s.cum,
+                &mut s.curved,
+                (&gl[16], &gl[8]),
             );
         }
     } else {

@@ -573,10 +573,29 @@ impl Mf {
         }
     }
 
-    /// `(∫μ, ∫x·μ)` over `[a, b]` in closed form, for the families that have
-    /// one (a Cosine: the antiderivatives of `½(1 + cos k(x − c))`); `None`
-    /// for the others, which are integrated numerically.
+    /// `(∫μ, ∫x·μ)` over `[a, b]` in closed form, for a piece `[a, b]` that
+    /// lies between two consecutive kinks (so one formula of the shape
+    /// holds throughout), for the families that have one:
+    ///
+    /// * Cosine: the antiderivatives of `½(1 + cos k(x − c))`;
+    /// * Gaussian, and each region of a GaussianProduct (one half, the
+    ///   other, both: a product of Gaussians is a scaled Gaussian, or 1):
+    ///   `σ·√(π/2)·(erf(z_b) − erf(z_a))` (erfc in the tails), and
+    ///   `∫x·μ = m·∫μ + σ²·(μ(a) − μ(b))`;
+    /// * Spike: `∫e^{−k|x−c|}` on one side of the centre;
+    /// * Concave: `∫ r/(D − x)` is a logarithm (ln_1p for small pieces);
+    /// * piecewise polynomials (the PL shapes, SShape, ZShape, PiShape, of
+    ///   degree ≤ 4, so `x·μ` has degree ≤ 5): the 4-node Gauss–Legendre
+    ///   rule, exact for degree 7.
+    ///
+    /// `None` for the others (Bell, the sigmoids), which are integrated
+    /// numerically.
     pub(crate) fn area_moment(&self, a: f64, b: f64) -> Option<(f64, f64)> {
+        if !a.is_finite() || !b.is_finite() || b <= a {
+            return None;
+        }
+        let h = self.height;
+        let mid = 0.5 * (a + b);
         match self.shape {
             Shape::Cosine { center, width } if width > 0.0 && width.is_finite() => {
                 // Zero outside its support.
@@ -591,10 +610,103 @@ impl Mf {
                 };
                 let (f1, g1) = f(hi);
                 let (f0, g0) = f(lo);
-                let h = 0.5 * self.height;
+                let h = 0.5 * h;
                 Some((h * (f1 - f0), h * (g1 - g0)))
             }
+            Shape::Gaussian { mean, sigma } => gaussian_area_moment(h, mean, sigma, a, b),
+            Shape::GaussianProduct { ma, sa, mb, sb } => {
+                let (left, right) = (mid < ma, mid > mb);
+                match (left, right) {
+                    (false, false) => Some((h * (b - a), h * 0.5 * (b - a) * (a + b))),
+                    (true, false) => gaussian_area_moment(h, ma, sa, a, b),
+                    (false, true) => gaussian_area_moment(h, mb, sb, a, b),
+                    (true, true) => {
+                        // exp(−(x−ma)²/2sa² − (x−mb)²/2sb²) = C·exp(−(x−m)²/2s²).
+                        let (va, vb) = (sa * sa, sb * sb);
+                        let p = 1.0 / va + 1.0 / vb;
+                        let m = (ma / va + mb / vb) / p;
+                        let c = (-(ma - mb) * (ma - mb) / (2.0 * (va + vb))).exp();
+                        gaussian_area_moment(h * c, m, p.recip().sqrt(), a, b)
+                    }
+                }
+            }
+            Shape::Spike { center, width } if width != 0.0 && width.is_finite() => {
+                let k = 10.0 / width.abs();
+                let (ea, eb) = (
+                    (-k * (a - center).abs()).exp(),
+                    (-k * (b - center).abs()).exp(),
+                );
+                if mid >= center {
+                    // e^{−k(x−c)}: ∫ = −e/k, ∫x = −e·(x/k + 1/k²).
+                    let area = (ea - eb) / k;
+                    let moment = ea * (a / k + 1.0 / (k * k)) - eb * (b / k + 1.0 / (k * k));
+                    Some((h * area, h * moment))
+                } else {
+                    // e^{k(x−c)}: ∫ = e/k, ∫x = e·(x/k − 1/k²).
+                    let area = (eb - ea) / k;
+                    let moment = eb * (b / k - 1.0 / (k * k)) - ea * (a / k - 1.0 / (k * k));
+                    Some((h * area, h * moment))
+                }
+            }
+            Shape::Concave { inflection, end } => {
+                let flat = Some((h * (b - a), h * 0.5 * (b - a) * (a + b)));
+                if inflection <= end {
+                    if mid >= end {
+                        return flat;
+                    }
+                    // r/(D − x), D = 2e − i > x.
+                    let (r, d) = (end - inflection, 2.0 * end - inflection);
+                    let area = r * ((b - a) / (d - b)).ln_1p();
+                    Some((h * area, h * (d * area - r * (b - a))))
+                } else {
+                    if mid <= end {
+                        return flat;
+                    }
+                    // r/(D + x), D = i − 2e > −x.
+                    let (r, d) = (inflection - end, inflection - 2.0 * end);
+                    let area = r * ((b - a) / (d + a)).ln_1p();
+                    Some((h * area, h * (r * (b - a) - d * area)))
+                }
+            }
+            Shape::SShape { .. }
+            | Shape::ZShape { .. }
+            | Shape::PiShape { .. }
+            | Shape::Triangle { .. }
+            | Shape::Trapezoid { .. }
+            | Shape::Rectangle { .. }
+            | Shape::Ramp { .. }
+            | Shape::Discrete { .. }
+            | Shape::Binary { .. } => {
+                let vars = Vars {
+                    inputs: &[],
+                    outputs: &[],
+                };
+                let half = 0.5 * (b - a);
+                let (mut area, mut moment) = (0.0, 0.0);
+                for (t, w) in GL4 {
+                    let x = mid + half * t;
+                    let y = self.eval(x, 0.0, vars);
+                    area += w * y;
+                    moment += w * x * y;
+                }
+                Some((half * area, half * moment))
+            }
             _ => None,
+        }
+    }
+
+    /// Whether the shape is analytic between its kinks, so that the embedded
+    /// Gauss–Legendre pair's error estimate holds there. A Bell whose
+    /// exponent `2·slope` is not an even integer has a power singularity at
+    /// its centre (`|t|^1.3`, say), and a `Function` may be anything.
+    pub(crate) fn analytic_between_kinks(&self) -> bool {
+        match self.shape {
+            Shape::Bell { slope, .. } => {
+                let e = 2.0 * slope;
+                e >= 0.0 && e.fract() == 0.0 && e % 2.0 == 0.0
+            }
+            Shape::Function(_) => false,
+            _ => true,
         }
     }
 
@@ -622,6 +734,35 @@ impl Mf {
             _ => {}
         }
     }
+}
+
+/// The 4-node Gauss–Legendre rule on [-1, 1] (exact for degree 7).
+const GL4: [(f64, f64); 4] = [
+    (-0.861_136_311_594_052_6, 0.347_854_845_137_453_8),
+    (-0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.861_136_311_594_052_6, 0.347_854_845_137_453_8),
+];
+
+/// `(∫, ∫x·)` over `[a, b]` of `h·exp(−(x − m)²/2σ²)`.
+fn gaussian_area_moment(h: f64, m: f64, sigma: f64, a: f64, b: f64) -> Option<(f64, f64)> {
+    let s = sigma.abs();
+    if !(s > 0.0 && s.is_finite() && m.is_finite()) {
+        return None;
+    }
+    let k = std::f64::consts::SQRT_2 * s;
+    let (za, zb) = ((a - m) / k, (b - m) / k);
+    // erf differences lose everything in a far tail: use erfc there.
+    let d = if za >= 0.0 {
+        libm::erfc(za) - libm::erfc(zb)
+    } else if zb <= 0.0 {
+        libm::erfc(-zb) - libm::erfc(-za)
+    } else {
+        libm::erf(zb) - libm::erf(za)
+    };
+    let area = h * s * (0.5 * std::f64::consts::PI).sqrt() * d;
+    let moment = m * area + h * s * s * ((-za * za).exp() - (-zb * zb).exp());
+    Some((area, moment))
 }
 
 /// Sugeno linear output: Σ cᵢ·inputᵢ plus the constant when there is one more
@@ -918,5 +1059,125 @@ mod tests {
         });
         let r = restrict(&t.knots().unwrap(), -1.0, 1.5);
         assert_eq!(r, vec![(-1.0, 0.0), (0.0, 0.0), (1.0, 1.0), (1.5, 0.5)]);
+    }
+
+    /// `(∫μ, ∫xμ)` by composite Simpson on 200,000 panels (fourth order: far
+    /// below 1e-12 on these smooth pieces).
+    fn simpson(m: &Mf, a: f64, b: f64) -> (f64, f64) {
+        let vars = Vars {
+            inputs: &[],
+            outputs: &[],
+        };
+        let n = 200_000;
+        let h = (b - a) / n as f64;
+        let (mut s0, mut s1) = (0.0, 0.0);
+        for k in 0..=n {
+            let x = a + k as f64 * h;
+            let w = if k == 0 || k == n {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            let y = m.eval(x, 0.0, vars);
+            s0 += w * y;
+            s1 += w * x * y;
+        }
+        (s0 * h / 3.0, s1 * h / 3.0)
+    }
+
+    #[test]
+    fn closed_form_areas_match_numerical_integration() {
+        let shapes = [
+            Shape::Gaussian {
+                mean: 3.0,
+                sigma: 0.2,
+            },
+            Shape::GaussianProduct {
+                ma: 3.5,
+                sa: 0.1,
+                mb: 3.3,
+                sb: 0.3,
+            },
+            Shape::GaussianProduct {
+                ma: 1.0,
+                sa: 0.4,
+                mb: 2.0,
+                sb: 0.7,
+            },
+            Shape::Spike {
+                center: 3.64,
+                width: 1.04,
+            },
+            Shape::Concave {
+                inflection: 5.65,
+                end: 6.25,
+            },
+            Shape::Concave {
+                inflection: 0.85,
+                end: 0.25,
+            },
+            Shape::Cosine {
+                center: 3.25,
+                width: 0.65,
+            },
+            Shape::PiShape {
+                a: 4.0,
+                b: 4.5,
+                c: 4.5,
+                d: 5.0,
+            },
+            Shape::SShape {
+                start: 5.5,
+                end: 6.5,
+            },
+            Shape::ZShape {
+                start: 0.0,
+                end: 1.0,
+            },
+            Shape::Triangle {
+                a: 0.5,
+                b: 1.0,
+                c: 1.5,
+            },
+        ];
+        for shape in shapes {
+            let m = Mf { shape, height: 0.8 };
+            // Pieces between consecutive kinks (and the range ends), each
+            // also cut at an arbitrary inner point.
+            let mut pts = vec![0.0, 6.5];
+            m.kinks(&mut pts);
+            if let Shape::GaussianProduct { ma, sa, mb, sb } = m.shape {
+                let (pa, pb) = (1.0 / (sa * sa), 1.0 / (sb * sb));
+                pts.push((ma * pa + mb * pb) / (pa + pb));
+            }
+            pts.retain(|x| (0.0..=6.5).contains(x));
+            pts.sort_by(f64::total_cmp);
+            pts.dedup();
+            for w in pts.windows(2) {
+                let cut = w[0] + 0.37 * (w[1] - w[0]);
+                for (a, b) in [(w[0], w[1]), (w[0], cut), (cut, w[1])] {
+                    let got = m.area_moment(a, b).expect("closed form");
+                    let want = simpson(&m, a, b);
+                    assert!(
+                        (got.0 - want.0).abs() <= 1e-12 && (got.1 - want.1).abs() <= 1e-11,
+                        "{:?} on [{a}, {b}]: {got:?} vs {want:?}",
+                        m.shape
+                    );
+                }
+            }
+        }
+        // A far Gaussian tail keeps its relative accuracy (erfc, not erf).
+        let g = Mf {
+            shape: Shape::Gaussian {
+                mean: 0.0,
+                sigma: 1.0,
+            },
+            height: 1.0,
+        };
+        let (area, _) = g.area_moment(8.0, 9.0).unwrap();
+        let want = simpson(&g, 8.0, 9.0).0;
+        assert!(((area - want) / want).abs() < 1e-9, "{area} vs {want}");
     }
 }

@@ -81,6 +81,7 @@ mod curved;
 mod defuzz;
 mod function;
 mod membership;
+mod monotone;
 pub mod norms;
 mod pl;
 mod quadrature;

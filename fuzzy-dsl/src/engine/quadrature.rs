@@ -174,8 +174,24 @@ fn smooth(
     lo: &[(f64, f64)],
     depth: u32,
 ) -> (f64, f64) {
+    smooth_given(f, a, b, tol, xscale, hi, lo, depth, None)
+}
+
+/// [`smooth`], with the `lo` estimate on `[a, b]` when already known.
+#[allow(clippy::too_many_arguments)]
+fn smooth_given(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    tol: f64,
+    xscale: f64,
+    hi: &[(f64, f64)],
+    lo: &[(f64, f64)],
+    depth: u32,
+    lo_known: Option<(f64, f64)>,
+) -> (f64, f64) {
     let h = rule_integrate(f, a, b, hi);
-    let l = rule_integrate(f, a, b, lo);
+    let l = lo_known.unwrap_or_else(|| rule_integrate(f, a, b, lo));
     let m = 0.5 * (a + b);
     let (d0, d1) = ((h.0 - l.0).abs(), (h.1 - l.1).abs() / xscale);
     let squared = 0.01 * tol * h.0.abs();
@@ -217,6 +233,25 @@ pub(crate) fn integrate(
             smooth(f, a, b, tol, xscale, hi, lo, MAX_DEPTH)
         }
     }
+}
+
+/// `(∫f, ∫x·f)` on `[a, b]` for an `f` known to be analytic there, by the
+/// embedded pair `(hi, lo)`, given the `lo` estimate on the whole interval
+/// (already computed by the caller); `scale` as for [`integrate`].
+pub(crate) fn integrate_smooth_from(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    lo_whole: (f64, f64),
+    (hi, lo): (GaussRule<'_>, GaussRule<'_>),
+    scale: f64,
+    xscale: f64,
+) -> (f64, f64) {
+    if b <= a {
+        return (0.0, 0.0);
+    }
+    let tol = (REL_TOL * scale).max(1e-300);
+    smooth_given(f, a, b, tol, xscale, hi, lo, MAX_DEPTH, Some(lo_whole))
 }
 
 /// Integral defuzzifiers for an aggregate given pointwise.
