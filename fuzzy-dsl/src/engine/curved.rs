@@ -174,6 +174,17 @@ fn third_party(acts: &[Act], l: &[f64; MAXK], r: &[f64; MAXK], wa: usize, wb: us
     (0..n).any(|i| i != wa && i != wb && l[i].max(r[i]) > floor)
 }
 
+/// [`close_call`] when every activation is monotone on the interval: the
+/// winner `w` at both ends can be overtaken inside only by an activation
+/// whose larger end value exceeds the winner's smaller one (the winner's
+/// clipping cannot start inside either: `min(w, μ)` of a monotone μ that is
+/// below `w` at both ends stays below).
+fn close_call_monotone(acts: &[Act], l: &[f64; MAXK], r: &[f64; MAXK], w: usize) -> bool {
+    let n = acts.len().min(MAXK);
+    let low = l[w].min(r[w]);
+    (0..n).any(|i| i != w && l[i].max(r[i]) > low)
+}
+
 type Sample<'a> = (f64, State, &'a [f64; MAXK]);
 
 /// Records the switches between two samples: solved directly when the
@@ -187,10 +198,23 @@ fn scan(
     (xa, sa, va): Sample<'_>,
     (xb, sb, vb): Sample<'_>,
     refine: u32,
+    monotone: bool,
     extra: &mut Vec<f64>,
 ) {
+    // Where the aggregate is zero the winner is only a tie-break: the
+    // interval ends in (or starts from) zero rather than switching.
+    let zero = |v: &[f64; MAXK], s: State| v.get(s.winner) == Some(&0.0);
+    let (sa, sb) = match (zero(va, sa), zero(vb, sb)) {
+        (false, true) => (sa, sa),
+        (true, false) => (sb, sb),
+        _ => (sa, sb),
+    };
     let suspect = if sa == sb {
-        close_call(acts, va, vb, sa.winner)
+        if monotone {
+            close_call_monotone(acts, va, vb, sa.winner)
+        } else {
+            close_call(acts, va, vb, sa.winner)
+        }
     } else {
         third_party(acts, va, vb, sa.winner, sb.winner)
     };
@@ -205,6 +229,7 @@ fn scan(
             (xa, sa, va),
             (xm, sm, &vm),
             refine - 1,
+            monotone,
             extra,
         );
         scan(
@@ -214,6 +239,7 @@ fn scan(
             (xm, sm, &vm),
             (xb, sb, vb),
             refine - 1,
+            monotone,
             extra,
         );
         return;
@@ -351,6 +377,9 @@ fn classify(
     let (sa, va) = state(o, acts, a + eps, vars);
     let (sm, v) = state(o, acts, m, vars);
     let (sb, vb) = state(o, acts, b - eps, vars);
+    // A zero end says nothing about the winner (a tie-break among zeros).
+    let sa = if va == 0.0 { sm } else { sa };
+    let sb = if vb == 0.0 { sm } else { sb };
     if depth > 0 && (sa != sm || sm != sb) {
         let r = if sa != sm {
             switch_point(o, acts, vars, a + eps, m, sa, sm)
@@ -537,7 +566,16 @@ pub(crate) fn max_centroid(
                 a + k as f64 * dx
             };
             let (st, _) = values(o, acts, x, vars, vb);
-            scan(o, acts, vars, (xp, sp, va), (x, st, vb), REFINE, extra);
+            scan(
+                o,
+                acts,
+                vars,
+                (xp, sp, va),
+                (x, st, vb),
+                REFINE,
+                mono.is_some(),
+                extra,
+            );
             sp = st;
             xp = x;
             std::mem::swap(&mut va, &mut vb);
