@@ -191,6 +191,7 @@ type Sample<'a> = (f64, State, &'a [f64; MAXK]);
 /// states differ and only the two winners can be involved, after halving
 /// the interval when a close call or a third activation could hide another
 /// change.
+#[allow(clippy::too_many_arguments)]
 fn scan(
     o: &OutVar,
     acts: &[Act],
