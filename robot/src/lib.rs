@@ -37,6 +37,7 @@ pub mod metrics;
 pub mod obstacles;
 pub mod position;
 pub mod reactive;
+pub mod reflex;
 pub mod robot;
 pub mod scenario;
 pub mod sensors;

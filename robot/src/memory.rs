@@ -28,7 +28,16 @@
 //! on the spot, so the memory never freezes. Side rays (non-zero angle) hold for
 //! `side_hold` cm; front rays (angle 0) for `front_hold` cm, none by default,
 //! because a remembered obstacle ahead would keep a turning robot turning.
+//!
+//! **The point memory.** A held ray reading keeps its distance but not its
+//! geometry: once the robot turns, "20 cm on the left" is no longer where the wall
+//! end is. So the block also remembers where the rays hit, in the odometry frame
+//! ([`MemoryParams::remember_points`], kept for `point_hold` cm of wheel travel),
+//! and [`MemoryParams::point_view`] shows a remembered point that lies ahead in the
+//! body's swept corridor as a live reading of it would be shown. Its weights are
+//! ramps, so the view is a continuous function of the pose.
 
+use crate::kinematics::Pose;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the sensor memory.
@@ -44,6 +53,9 @@ pub struct MemoryParams {
     /// A remembered reading is shown no closer than this, cm: memory says "something
     /// was there" (the medium zone), only a live reading can say "close".
     pub floor: f64,
+    /// Remembered obstacle points (see [`MemoryParams::remember_points`]) are kept
+    /// for this much wheel travel, cm; 0 turns the point memory off.
+    pub point_hold: f64,
 }
 
 impl Default for MemoryParams {
@@ -53,6 +65,7 @@ impl Default for MemoryParams {
             front_hold: 0.0,
             release: 1.0,
             floor: 20.0,
+            point_hold: 40.0,
         }
     }
 }
@@ -64,6 +77,7 @@ impl MemoryParams {
         front_hold: 0.0,
         release: f64::INFINITY,
         floor: 0.0,
+        point_hold: 0.0,
     };
 
     /// Checks that the parameters are non-negative and not NaN.
@@ -72,6 +86,7 @@ impl MemoryParams {
             ("side_hold", self.side_hold),
             ("front_hold", self.front_hold),
             ("floor", self.floor),
+            ("point_hold", self.point_hold),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(format!("{name} must be finite and >= 0, got {v}"));
@@ -91,6 +106,12 @@ pub struct MemoryState {
     pub held: Vec<f64>,
     /// Wheel travel since each held reading was refreshed, cm.
     pub since: Vec<f64>,
+    /// Remembered obstacle points `[x, y, odometer when seen]`, oldest first.
+    #[serde(default)]
+    pub points: Vec<[f64; 3]>,
+    /// Total wheel travel, cm (the clock of the point memory).
+    #[serde(default)]
+    pub odometer: f64,
 }
 
 impl MemoryState {
@@ -99,6 +120,8 @@ impl MemoryState {
         MemoryState {
             held: vec![range; n],
             since: vec![0.0; n],
+            points: Vec::new(),
+            odometer: 0.0,
         }
     }
 }
@@ -148,6 +171,126 @@ impl MemoryParams {
     }
 }
 
+/// The point memory records the rays' hits once per this much wheel travel, cm
+/// (0.5 cm divided by the golden ratio: incommensurate with the 0.5 cm a robot at
+/// 10 cm/s travels per 0.05 s step, so the record schedule never sits on a tie).
+pub const POINT_SPACING: f64 = 0.309_016_994;
+
+/// At most this many remembered points are kept (the oldest go first).
+pub const MAX_POINTS: usize = 4096;
+
+/// Over the last this many cm of their `point_hold`, remembered points fade out.
+pub const POINT_FADE: f64 = 10.0;
+
+/// A remembered point within this many cm of the line of travel counts for the
+/// front only, not (fully) for the side it lies on: it is straight ahead, as a
+/// front-ray hit is.
+pub const POINT_CENTRE_BAND: f64 = 2.0;
+
+/// A remembered point less than this many cm ahead of the centre fades out of the
+/// view: it lies beside the body, not in its path.
+pub const POINT_AHEAD_FADE: f64 = 2.0;
+
+fn ramp(x: f64, zero_at: f64, one_at: f64) -> f64 {
+    ((x - zero_at) / (one_at - zero_at)).clamp(0.0, 1.0)
+}
+
+impl MemoryParams {
+    /// The point memory, one step: advances the odometer by `travel` (cm of wheel
+    /// travel since the previous step) and forgets points older than `point_hold`
+    /// cm of travel. Each time the odometer passes a multiple of [`POINT_SPACING`],
+    /// it remembers where each ray of `seen` (readings of rays at `angles_deg` from
+    /// `pose`; `range` = nothing seen) hit an obstacle, in the odometry frame. The
+    /// schedule depends on travel only, so the memory is the same at any step size.
+    pub fn remember_points(
+        &self,
+        state: &mut MemoryState,
+        pose: &Pose,
+        angles_deg: &[f64],
+        range: f64,
+        seen: &[f64],
+        travel: f64,
+    ) {
+        let before = state.odometer;
+        if travel.is_finite() {
+            state.odometer += travel.max(0.0);
+        }
+        if self.point_hold <= 0.0 {
+            state.points.clear();
+            return;
+        }
+        let odometer = state.odometer;
+        let stale = state
+            .points
+            .iter()
+            .position(|p| odometer - p[2] < self.point_hold)
+            .unwrap_or(state.points.len());
+        state.points.drain(..stale);
+        let first = state.points.is_empty() && before == 0.0;
+        if !first && (odometer / POINT_SPACING).floor() <= (before / POINT_SPACING).floor() {
+            return;
+        }
+        for (d, a) in seen.iter().zip(angles_deg) {
+            if d.is_nan() || *d >= range {
+                continue;
+            }
+            let (sin, cos) = (pose.theta + a.to_radians()).sin_cos();
+            state
+                .points
+                .push([pose.x + d * sin, pose.y + d * cos, odometer]);
+        }
+        if state.points.len() > MAX_POINTS {
+            let extra = state.points.len() - MAX_POINTS;
+            state.points.drain(..extra);
+        }
+    }
+
+    /// Lowers the controller's `view` (left, front, right, cm) for the remembered
+    /// points that lie ahead of `pose` in the body's swept corridor: the front to
+    /// the point's distance ahead, the point's side to its distance, as live
+    /// readings of such a point do in
+    /// [`crate::sensors::SensorParams::controller_view`]. A point counts fully
+    /// within `radius` of the line of travel and not at all beyond `corridor`;
+    /// in between, and for a point less than [`POINT_AHEAD_FADE`] ahead or in the
+    /// last [`POINT_FADE`] cm of its hold, it is shown proportionally farther (up
+    /// to `range`, nothing). So the view is a continuous function of the pose: a
+    /// tiny change of the path changes the controller's input only a little.
+    pub fn point_view(
+        &self,
+        state: &MemoryState,
+        pose: &Pose,
+        radius: f64,
+        corridor: f64,
+        range: f64,
+        view: &mut [f64; 3],
+    ) {
+        let (sin, cos) = pose.theta.sin_cos();
+        let fade = POINT_FADE.min(self.point_hold);
+        for p in &state.points {
+            let (dx, dy) = (p[0] - pose.x, p[1] - pose.y);
+            let ahead = dx * sin + dy * cos;
+            let side = dx * cos - dy * sin;
+            let age = state.odometer - p[2];
+            let w = ramp(side.abs(), radius, corridor)
+                .max(ramp(ahead, POINT_AHEAD_FADE, 0.0))
+                .max(ramp(age, self.point_hold - fade, self.point_hold));
+            if w >= 1.0 {
+                continue;
+            }
+            let shown = |d: f64, w: f64| d + (range - d) * w;
+            let ahead = ahead.max(0.0);
+            view[1] = view[1].min(shown(ahead, w));
+            let dist = ahead.hypot(side);
+            // Left counts it from POINT_CENTRE_BAND left of the line on, right
+            // likewise; on the line, neither (it is ahead).
+            let left = w.max(ramp(side, -POINT_CENTRE_BAND, 0.0));
+            let right = w.max(ramp(side, POINT_CENTRE_BAND, 0.0));
+            view[0] = view[0].min(shown(dist, left));
+            view[2] = view[2].min(shown(dist, right));
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -167,6 +310,7 @@ mod tests {
             front_hold: 0.0,
             release: 2.0,
             floor: 0.0,
+            point_hold: 0.0,
         };
         let mut st = MemoryState::new(3, 30.0);
         assert_eq!(
@@ -257,6 +401,62 @@ mod tests {
             run(&p, &mut st, [30.0, 30.0, 30.0], 17.0),
             [30.0, 30.0, 30.0]
         );
+    }
+
+    #[test]
+    fn points_are_remembered_by_travel_and_forgotten() {
+        let p = MemoryParams::default();
+        let mut st = MemoryState::new(3, 30.0);
+        let pose = Pose::default();
+        // The first step records the hits (front ray 12 cm ahead: (0, 12)).
+        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0, 12.0, 30.0], 0.0);
+        assert_eq!(st.points, vec![[0.0, 12.0, 0.0]]);
+        // Less than POINT_SPACING of travel: nothing new.
+        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0, 11.9, 30.0], 0.1);
+        assert_eq!(st.points.len(), 1);
+        // Past a multiple of the spacing: the hits are recorded.
+        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[20.0, 11.8, 30.0], 0.3);
+        assert_eq!(st.points.len(), 3);
+        let left = st.points[1];
+        assert!((left[0] + 10.0).abs() < 1e-9 && (left[1] - 20.0 * 0.75f64.sqrt()).abs() < 1e-9);
+        // Older than point_hold (40 cm of travel): forgotten.
+        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0; 3], 39.7);
+        assert_eq!(st.points.len(), 2, "the first point is 40.1 cm old");
+        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0; 3], 0.5);
+        assert!(st.points.is_empty());
+        // Off: nothing is kept.
+        let off = MemoryParams::NONE;
+        off.remember_points(&mut st, &pose, &ANGLES, 30.0, &[5.0; 3], 1.0);
+        assert!(st.points.is_empty());
+    }
+
+    #[test]
+    fn remembered_points_in_the_corridor_are_ahead() {
+        let p = MemoryParams::default();
+        let pose = Pose::default();
+        let view = |points: Vec<[f64; 3]>| {
+            let st = MemoryState {
+                points,
+                odometer: 0.0,
+                ..MemoryState::new(3, 30.0)
+            };
+            let mut v = [30.0; 3];
+            p.point_view(&st, &pose, 5.0, 8.0, 30.0, &mut v);
+            v
+        };
+        // Straight ahead: the front only.
+        assert_eq!(view(vec![[0.0, 10.0, 0.0]]), [30.0, 10.0, 30.0]);
+        // 4 cm to the left, 10 ahead: in the body's path; the left sees it too.
+        let v = view(vec![[-4.0, 10.0, 0.0]]);
+        assert_eq!(v[1], 10.0);
+        assert!((v[0] - 116f64.sqrt()).abs() < 1e-9 && v[2] == 30.0, "{v:?}");
+        // 6.5 cm to the right: half-way out of the corridor, shown half-way to 30.
+        let v = view(vec![[6.5, 10.0, 0.0]]);
+        assert!((v[1] - 20.0).abs() < 1e-9, "{v:?}");
+        // Beyond the corridor, or behind: nothing.
+        assert_eq!(view(vec![[8.5, 10.0, 0.0], [0.0, -3.0, 0.0]]), [30.0; 3]);
+        // Fading out over the last 10 cm of the 40 cm hold.
+        assert!((view(vec![[0.0, 10.0, -35.0]])[1] - 20.0).abs() < 1e-9);
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! The complete robot of the paper's fig. 1: distance sensors → sensor memory →
-//! position and direction → navigation controller → WMR dynamics.
+//! The complete robot of the paper's fig. 1: distance sensors → sensor memory (ray
+//! and point memory) → position and direction → navigation controller → safety
+//! reflex → WMR dynamics.
 //!
 //! [`Robot`] holds the parameters and the compiled controller; everything that
 //! changes over time is in [`RobotState`] (serde-serializable), so one step is
@@ -12,6 +13,7 @@ use crate::memory::{MemoryParams, MemoryState};
 use crate::obstacles::ObstacleMap;
 use crate::position::{position_direction, Bearing};
 use crate::reactive::{NavInput, ReactiveParams};
+use crate::reflex::ReflexParams;
 use crate::sensors::SensorParams;
 use serde::{Deserialize, Serialize};
 
@@ -50,6 +52,9 @@ pub struct RobotConfig {
     pub memory: MemoryParams,
     /// The controller.
     pub controller: ControllerSpec,
+    /// The safety reflex between the controller and the wheels.
+    #[serde(default)]
+    pub reflex: ReflexParams,
 }
 
 /// The time-varying state of one robot.
@@ -87,6 +92,8 @@ pub struct Signals {
 pub struct Robot {
     config: RobotConfig,
     navigator: Navigator,
+    /// Ray readings against the obstacles alone (what the point memory records).
+    seen: Vec<f64>,
 }
 
 impl Robot {
@@ -100,14 +107,23 @@ impl Robot {
             }
             ControllerSpec::Reactive(p) => Navigator::Reactive(*p),
         };
-        Ok(Robot { config, navigator })
+        Ok(Robot::assemble(config, navigator))
+    }
+
+    fn assemble(config: RobotConfig, navigator: Navigator) -> Robot {
+        let seen = vec![0.0; config.sensors.count()];
+        Robot {
+            config,
+            navigator,
+            seen,
+        }
     }
 
     /// A robot driven by an already built `navigator` (the controller named in
     /// `config` is not compiled; the other parameters are checked).
     pub fn with_navigator(config: RobotConfig, navigator: Navigator) -> Result<Robot, String> {
         validate(&config)?;
-        Ok(Robot { config, navigator })
+        Ok(Robot::assemble(config, navigator))
     }
 
     /// The parameters.
@@ -162,7 +178,36 @@ impl Robot {
             state.travel,
             &mut sig.memory,
         );
-        let [left, front, right] = c.sensors.controller_view(&sig.memory, c.kinematics.radius);
+        // The point memory records hits on obstacles only: another robot's body moves,
+        // so a remembered point of it would be a phantom obstacle on its track.
+        if discs.is_empty() {
+            self.seen.copy_from_slice(&sig.raw);
+        } else {
+            c.sensors.measure(map, &[], &state.pose, &mut self.seen);
+            for (s, r) in self.seen.iter_mut().zip(&sig.raw) {
+                if *s > *r + 1e-9 {
+                    *s = c.sensors.range;
+                }
+            }
+        }
+        c.memory.remember_points(
+            &mut state.memory,
+            &state.pose,
+            &c.sensors.angles_deg,
+            c.sensors.range,
+            &self.seen,
+            state.travel,
+        );
+        let mut view = c.sensors.controller_view(&sig.memory, c.kinematics.radius);
+        c.memory.point_view(
+            &state.memory,
+            &state.pose,
+            c.kinematics.radius,
+            c.kinematics.radius + crate::sensors::CORRIDOR_MARGIN,
+            c.sensors.range,
+            &mut view,
+        );
+        let [left, front, right] = view;
         sig.bearing = position_direction(&state.pose, target[0], target[1]);
         sig.nav = NavInput {
             left,
@@ -171,13 +216,33 @@ impl Robot {
             delta_d: sig.bearing.delta_d,
             delta_theta: sig.bearing.delta_theta,
         };
-        let (vl, vr) = self
+        let command = self
             .navigator
             .command(&sig.nav, c.sensors.range, c.kinematics.wheel_base);
+        let (vl, vr) = self.reflex(state, &sig.raw, command);
         sig.v_left = c.kinematics.clamp_speed(vl);
         sig.v_right = c.kinematics.clamp_speed(vr);
         sig.rates = c.kinematics.rates(&state.pose, sig.v_left, sig.v_right);
         (sig.v_left, sig.v_right)
+    }
+
+    /// The safety reflex ([`crate::reflex`]) on the wheel command `command`, with
+    /// the obstacle points the robot knows of: the hits of this step's live ray
+    /// readings `raw` (obstacles and other robots) and the point memory of `state`.
+    pub fn reflex(&self, state: &RobotState, raw: &[f64], command: (f64, f64)) -> (f64, f64) {
+        let c = &self.config;
+        let pose = &state.pose;
+        let live = raw
+            .iter()
+            .zip(&c.sensors.angles_deg)
+            .filter(|(d, _)| **d < c.sensors.range)
+            .map(|(d, a)| {
+                let (sin, cos) = (pose.theta + a.to_radians()).sin_cos();
+                [pose.x + d * sin, pose.y + d * cos]
+            });
+        let remembered = state.memory.points.iter().map(|p| [p[0], p[1]]);
+        c.reflex
+            .apply(&c.kinematics, pose, command, live.chain(remembered))
     }
 
     /// One full step of `dt` seconds towards `target`, seeing `map` and the `discs`
@@ -221,6 +286,7 @@ pub fn validate(config: &RobotConfig) -> Result<(), String> {
     }
     config.sensors.validate()?;
     config.memory.validate()?;
+    config.reflex.validate()?;
     Ok(())
 }
 
@@ -238,8 +304,10 @@ pub fn reactive_config() -> RobotConfig {
             front_hold: 0.0,
             release: 1.0,
             floor: 0.0,
+            point_hold: 0.0,
         },
         controller: ControllerSpec::Reactive(ReactiveParams::default()),
+        reflex: ReflexParams::OFF,
         ..RobotConfig::default()
     }
 }

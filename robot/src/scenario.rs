@@ -29,6 +29,7 @@
 //! front_hold = 0.0               # cm of wheel travel
 //! release = 1.0                  # cm of reading per cm of travel
 //! floor = 20.0                   # cm: a remembered reading shows no closer
+//! point_hold = 40.0              # cm of wheel travel the point memory keeps a hit; 0 = off
 //! ```
 //!
 //! A follower of a leader-follower formation is a `[[robots]]` entry with
@@ -173,6 +174,7 @@ struct RawMemory {
     front_hold: Option<Spanned<f64>>,
     release: Option<Spanned<f64>>,
     floor: Option<Spanned<f64>>,
+    point_hold: Option<Spanned<f64>>,
 }
 
 /// Where a scenario comes from: for messages and for relative rule paths.
@@ -487,6 +489,9 @@ impl Source<'_> {
             if let Some(v) = &m.floor {
                 c.memory.floor = check_f64(self, v, nonneg, "a finite number >= 0")?;
             }
+            if let Some(v) = &m.point_hold {
+                c.memory.point_hold = check_f64(self, v, nonneg, "a finite number >= 0")?;
+            }
         }
         match p.controller {
             Some(ControllerKind::Reactive) => {
@@ -618,7 +623,7 @@ start = [0.0, 0.0, 90.0]
     fn params_tables() {
         // [params] may come after [[robots]]: TOML allows a new top-level table.
         let text = format!(
-            "{}\n[params]\nwheel_base = 12.0\nsensor_range = 40.0\n[params.memory]\nside_hold = 20.0\n",
+            "{}\n[params]\nwheel_base = 12.0\nsensor_range = 40.0\n[params.memory]\nside_hold = 20.0\npoint_hold = 0.0\n",
             GOOD.trim_end()
         );
         let s = Scenario::parse(&text, "s.toml", None).unwrap();
@@ -626,6 +631,7 @@ start = [0.0, 0.0, 90.0]
         assert_eq!(c.kinematics.wheel_base, 12.0);
         assert_eq!(c.sensors.range, 40.0);
         assert_eq!(c.memory.side_hold, 20.0);
+        assert_eq!(c.memory.point_hold, 0.0);
         assert_eq!(c.kinematics.radius, 5.0);
 
         let per_robot = format!("{GOOD}[robots.params]\nradius = 7.5\ncontroller = \"reactive\"\n");

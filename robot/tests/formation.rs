@@ -303,8 +303,9 @@ fn assert_every_field_crossed(seeds: std::ops::Range<u64>) {
 }
 
 /// Two more ranges of 100 fields each: the pair fails only where the leader alone
-/// fails, and the leader alone arrives on at least 98 of each (2 failures each
-/// remain, a wall end met head-on between the rays).
+/// fails, and the leader alone arrives on at least 99 of each. One failure remains
+/// (34068): a wall end that points at the robot from between its front and side
+/// rays, which no ray sees until the body touches it (see docs/formation.md).
 #[test]
 fn the_follower_adds_no_failure_on_200_more_fields() {
     for seeds in [33_000..33_100u64, 34_000..34_100] {
@@ -321,8 +322,61 @@ fn the_follower_adds_no_failure_on_200_more_fields() {
             .filter(|s| !solo_failed.contains(s))
             .collect();
         assert!(added.is_empty(), "{seeds:?}: the follower adds {added:?}");
-        assert!(solo >= 98, "{seeds:?}: the leader alone only {solo}/{n}");
+        assert!(solo >= 99, "{seeds:?}: the leader alone only {solo}/{n}");
     }
+}
+
+/// Seeds 35000-37099 (three ranges of 100) were the development set of the point
+/// memory and the safety reflex: the leader alone failed on 6 of them before
+/// (35001, 35016, 35036, 36058, 36070, 37082). Seeds 38000-38299 were run once,
+/// after the design was fixed, as the check on fields nobody had looked at. The
+/// leader alone and the pair cross every field of all six ranges.
+#[test]
+fn leader_and_follower_cross_600_more_fields() {
+    for start in [35_000u64, 36_000, 37_000, 38_000, 38_100, 38_200] {
+        let seeds = start..start + 100;
+        let (solo, solo_failed) = cross_fields(seeds.clone(), |s| s.robots.truncate(1));
+        let (pair, pair_failed) = cross_fields(seeds.clone(), |_| {});
+        println!(
+            "sparse fields {seeds:?}: leader alone {solo}/100 (fails {solo_failed:?}), \
+             leader + follower {pair}/100 (fails {pair_failed:?})"
+        );
+        assert!(
+            solo_failed.is_empty(),
+            "{seeds:?}: the leader alone fails {solo_failed:?}"
+        );
+        assert!(
+            pair_failed.is_empty(),
+            "{seeds:?}: the pair fails {pair_failed:?}"
+        );
+    }
+}
+
+/// Any seed range, for measuring: `SPARSE_SEEDS=50000..55000 cargo test --release
+/// -p robot --test formation -- --ignored --nocapture sparse_field_scan` (add
+/// `SPARSE_PAIR=1` for the leader with its follower) prints the count and the
+/// failing seeds.
+#[test]
+#[ignore = "a measuring tool: set SPARSE_SEEDS"]
+fn sparse_field_scan() {
+    let spec = std::env::var("SPARSE_SEEDS").unwrap_or_else(|_| "50000..51000".into());
+    let (a, b) = spec.split_once("..").expect("SPARSE_SEEDS=START..END");
+    let seeds = a.trim().parse::<u64>().unwrap()..b.trim().parse::<u64>().unwrap();
+    let pair = std::env::var_os("SPARSE_PAIR").is_some();
+    let n = seeds.clone().count();
+    let (ok, failed) = cross_fields(seeds.clone(), |s| {
+        if !pair {
+            s.robots.truncate(1);
+        }
+    });
+    let who = if pair {
+        "leader + follower"
+    } else {
+        "leader alone"
+    };
+    println!(
+        "sparse fields {seeds:?}, {who}: {ok}/{n} arrived without collision (fails {failed:?})"
+    );
 }
 
 #[test]

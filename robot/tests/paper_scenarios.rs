@@ -36,18 +36,29 @@ fn check_figure(name: &str) {
     let m = run(&base);
     assert_reached(&m, &format!("{name} at defaults"));
     assert!(m.time_s < base.t_max);
+    let mut clearances = vec![m.robots[0].min_clearance_cm.unwrap()];
     // The start heading perturbed over −20°, −15°, …, +20°.
     for deg in (-20..=20).step_by(5) {
         let mut s = base.clone();
         let p = s.robots[0].start;
         s.robots[0].start = Pose::new(p.x, p.y, p.theta + f64::from(deg).to_radians());
-        assert_reached(&run(&s), &format!("{name} heading {deg:+}°"));
+        let m = run(&s);
+        assert_reached(&m, &format!("{name} heading {deg:+}°"));
+        clearances.push(m.robots[0].min_clearance_cm.unwrap());
     }
     for dt in [0.01, 0.1] {
         let mut s = base.clone();
         s.dt = dt;
-        assert_reached(&run(&s), &format!("{name} dt = {dt}"));
+        let m = run(&s);
+        assert_reached(&m, &format!("{name} dt = {dt}"));
+        clearances.push(m.robots[0].min_clearance_cm.unwrap());
     }
+    let lo = clearances.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = clearances.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    println!(
+        "{name}: {} runs reached without collision, min clearance {lo:.2}-{hi:.2} cm",
+        clearances.len()
+    );
 }
 
 #[test]

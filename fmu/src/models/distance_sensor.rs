@@ -183,6 +183,14 @@ impl DistanceSensor {
                 self.state.travel,
                 &mut mem,
             );
+            self.memory.remember_points(
+                &mut self.state.memory,
+                &pose,
+                &self.sensors.angles_deg,
+                self.sensors.range,
+                &raw,
+                self.state.travel,
+            );
         }
         for (i, out) in [vr::E_LEFT, vr::E_FRONT, vr::E_RIGHT]
             .into_iter()
@@ -191,10 +199,18 @@ impl DistanceSensor {
             v.set_real(out, raw[i]);
         }
         // The controller's view: the front also shows side points in the body's
-        // swept corridor (the default body radius), as in `robot::Robot::control`.
-        let view = self
-            .sensors
-            .controller_view(&mem, KinematicsParams::default().radius);
+        // swept corridor (the default body radius), live or remembered by the point
+        // memory, as in `robot::Robot::control`.
+        let radius = KinematicsParams::default().radius;
+        let mut view = self.sensors.controller_view(&mem, radius);
+        self.memory.point_view(
+            &self.state.memory,
+            &pose,
+            radius,
+            radius + robot::sensors::CORRIDOR_MARGIN,
+            self.sensors.range,
+            &mut view,
+        );
         for (i, out) in [vr::M_LEFT, vr::M_FRONT, vr::M_RIGHT]
             .into_iter()
             .enumerate()

@@ -18,6 +18,7 @@ use crate::values::Values;
 use robot::controller::NAVIGATION_FCL;
 use robot::kinematics::{KinematicsParams, Pose};
 use robot::position::position_direction;
+use robot::reflex::ReflexParams;
 use robot::robot::{ControllerSpec, RobotConfig, RobotState, Signals};
 use robot::scenario::Scenario;
 use robot::sensors::SensorParams;
@@ -409,6 +410,7 @@ impl RobotModel {
             },
             memory: memory_params(v, SIDE_HOLD, FRONT_HOLD, RELEASE)?,
             controller: ControllerSpec::Fuzzy { rules, origin },
+            reflex: ReflexParams::default(),
         };
         // Start from the bundled single-robot scenario, so that fields the robot
         // crate adds to its scenario types keep their defaults, then set all of ours.

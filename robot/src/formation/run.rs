@@ -120,12 +120,18 @@ pub fn broadcasts(t: f64, steps: u64, robots: &[SimRobot], out: &mut Vec<Broadca
 
 /// The wheel speeds robot `r` applies this step: the navigation controller's
 /// `(v_left, v_right)` for a robot that follows nobody, or the follower's choice
-/// between C1 and that command (C2). The signals are updated to match.
+/// between C1 (through the safety reflex) and that command (C2). The signals are
+/// updated to match.
 pub fn select(r: &mut SimRobot, v_left: f64, v_right: f64, dt: f64) -> (f64, f64) {
     let Some(f) = &mut r.follower else {
         return (v_left, v_right);
     };
-    let (vl, vr) = f.command(&r.state.pose, &r.signals.memory, (v_left, v_right), dt);
+    let (mut vl, mut vr) = f.command(&r.state.pose, &r.signals.memory, (v_left, v_right), dt);
+    if f.mode() == Mode::Formation {
+        // C1 is blind by design; the safety reflex still guards its command (C2's
+        // has passed the reflex in `Robot::control` already).
+        (vl, vr) = r.robot.reflex(&r.state, &r.signals.raw, (vl, vr));
+    }
     let k = &r.robot.config().kinematics;
     let (vl, vr) = (k.clamp_speed(vl), k.clamp_speed(vr));
     r.signals.v_left = vl;
