@@ -214,6 +214,36 @@ fn curved_system() -> impl Strategy<Value = System> {
     })
 }
 
+/// Random systems with curved output terms accumulated by a smooth S-norm
+/// (ASUM, ESUM, HSUM, SUM) and COG: the piecewise path.
+fn curved_sum_system() -> impl Strategy<Value = System> {
+    prop::collection::vec(curved_shape(), 1..5).prop_flat_map(|out_terms| {
+        let n = out_terms.len();
+        (
+            Just(out_terms),
+            prop::collection::vec(rule_spec(n), 1..7),
+            prop_oneof![Just(Activation::Min), Just(Activation::Prod)],
+            prop_oneof![
+                Just(SNorm::ProbabilisticSum),
+                Just(SNorm::EinsteinSum),
+                Just(SNorm::HamacherSum),
+                Just(SNorm::UnboundedSum),
+            ],
+            0.0f64..10.0,
+            0.0f64..10.0,
+        )
+            .prop_map(|(out_terms, rules, act, accu, a, b)| System {
+                out_terms,
+                rules,
+                act,
+                accu,
+                method: DefuzzMethod::Cog,
+                a,
+                b,
+            })
+    })
+}
+
 fn system() -> impl Strategy<Value = System> {
     prop::collection::vec(shape(), 1..5).prop_flat_map(|out_terms| {
         let n = out_terms.len();
@@ -367,6 +397,14 @@ fn snorm(s: SNorm, a: f64, b: f64) -> f64 {
         SNorm::UnboundedSum => a + b,
         SNorm::BoundedSum | SNorm::NormalizedSum => (a + b).min(1.0),
         SNorm::ProbabilisticSum => a + b - a * b,
+        SNorm::EinsteinSum => (a + b) / (1.0 + a * b),
+        SNorm::HamacherSum => {
+            if a * b == 1.0 {
+                1.0
+            } else {
+                (a + b - 2.0 * a * b) / (1.0 - a * b)
+            }
+        }
         SNorm::DrasticSum => {
             if a.min(b) == 0.0 {
                 a.max(b)
@@ -381,7 +419,6 @@ fn snorm(s: SNorm, a: f64, b: f64) -> f64 {
                 1.0
             }
         }
-        _ => unreachable!(),
     }
 }
 
@@ -551,6 +588,37 @@ proptest! {
     /// is O(range/N)).
     #[test]
     fn curved_cog_matches_brute_force(s in curved_system()) {
+        let mut engine = Engine::compile(&build(&s), &EngineOptions::default()).unwrap();
+        let mut out = [0.0];
+        engine.evaluate(&[s.a, s.b], &mut out);
+        let got = out[0];
+        match brute_force(&s, samples()) {
+            None => prop_assert!(got.is_nan()),
+            Some(want) if want.is_nan() => prop_assert!(got.is_nan()),
+            Some(want) => {
+                let jumps = s
+                    .out_terms
+                    .iter()
+                    .any(|t| matches!(t, Shape::Rect(..) | Shape::Points(..)));
+                let tol = match (jumps, cfg!(debug_assertions)) {
+                    (true, false) => 2e-5,
+                    (true, true) => 2e-4,
+                    (false, false) => 1e-9,
+                    (false, true) => 1e-5,
+                } * (HI - LO);
+                prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// Curved terms under ASUM, ESUM, HSUM or SUM: COG within 1e-9 of the
+    /// range on continuous aggregates (2e-5 with a jump, as above).
+    #[test]
+    fn curved_sums_match_brute_force(s in curved_sum_system()) {
         let mut engine = Engine::compile(&build(&s), &EngineOptions::default()).unwrap();
         let mut out = [0.0];
         engine.evaluate(&[s.a, s.b], &mut out);

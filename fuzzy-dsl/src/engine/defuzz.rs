@@ -7,9 +7,9 @@ use super::curved;
 use super::membership::{knots_right, Vars};
 use super::norms::{snorm, tnorm};
 use super::pl::{self, snorm_keeps_pl, Pt};
-use super::quadrature::{Generic, Quad};
+use super::quadrature::{Generic, Gk15, Quad};
 use super::sweep::{self, Piece};
-use super::{sampled, weighted};
+use super::{piecewise_cog, sampled, weighted};
 use crate::model::{Activation, SNorm, TNorm};
 
 /// Buffers reused by every evaluation (sized at compile time).
@@ -30,6 +30,8 @@ pub(crate) struct Scratch {
     pub ts: Vec<f64>,
     /// Pieces of the curved MAX centroid.
     pub curved: Vec<curved::CurvedPiece>,
+    /// First-pass estimates of the piecewise COG.
+    pub gk: Vec<Gk15>,
 }
 
 impl Scratch {
@@ -48,6 +50,7 @@ impl Scratch {
             pieces: Vec::with_capacity(N_ACT * terms),
             ts: Vec::with_capacity(N_ACT * terms + 2),
             curved: Vec::with_capacity(2 * brk),
+            gk: Vec::with_capacity(2 * brk),
         }
     }
 }
@@ -348,6 +351,14 @@ fn quadrature(
     } else {
         Quad::Adaptive(&gl[8])
     };
+    if kind == IntegralKind::Cog && !matches!(quad, Quad::Fixed(_)) {
+        let (arena, spans) = (&s.arena, &s.spans);
+        if let Some(c) =
+            piecewise_cog::centroid(o, vars, acts, arena, spans, &s.brk, quad, &mut s.gk)
+        {
+            return c;
+        }
+    }
     let g = Generic { brk: &s.brk, quad };
     match kind {
         IntegralKind::Cog => g.centroid(&mut f, &mut s.cum),

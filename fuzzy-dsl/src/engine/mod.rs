@@ -83,6 +83,7 @@ mod function;
 mod membership;
 mod monotone;
 pub mod norms;
+mod piecewise_cog;
 mod pl;
 mod quadrature;
 mod sampled;

@@ -254,6 +254,124 @@ pub(crate) fn integrate_smooth_from(
     smooth_given(f, a, b, tol, xscale, hi, lo, MAX_DEPTH, Some(lo_whole))
 }
 
+/// Gauss–Kronrod 7/15 nodes on [0, 1] (the negative half by symmetry) and
+/// weights: the Kronrod weights of all 15 nodes, and the Gauss weights of the
+/// 7 Gauss nodes (odd indices here, and the centre).
+const GK15_X: [f64; 8] = [
+    0.991_455_371_120_812_6,
+    0.949_107_912_342_758_5,
+    0.864_864_423_359_769_1,
+    0.741_531_185_599_394_4,
+    0.586_087_235_467_691_1,
+    0.405_845_151_377_397_2,
+    0.207_784_955_007_898_5,
+    0.0,
+];
+const GK15_WK: [f64; 8] = [
+    0.022_935_322_010_529_22,
+    0.063_092_092_629_978_55,
+    0.104_790_010_322_250_2,
+    0.140_653_259_715_525_9,
+    0.169_004_726_639_267_9,
+    0.190_350_578_064_785_4,
+    0.204_432_940_075_298_9,
+    0.209_482_141_084_727_8,
+];
+const GK15_WG: [f64; 4] = [
+    0.129_484_966_168_869_7,
+    0.279_705_391_489_276_7,
+    0.381_830_050_505_118_9,
+    0.417_959_183_673_469_4,
+];
+
+/// One Gauss–Kronrod 7/15 evaluation: the Kronrod estimate of `(∫f, ∫x·f)`
+/// and its distance from the embedded Gauss estimate.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Gk15 {
+    pub k: (f64, f64),
+    pub d: (f64, f64),
+}
+
+/// [`Gk15`] on `[a, b]` (15 evaluations of `f`).
+pub(crate) fn gk15(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> Gk15 {
+    let c = 0.5 * (a + b);
+    let h = 0.5 * (b - a);
+    let (mut k0, mut k1, mut g0, mut g1) = (0.0, 0.0, 0.0, 0.0);
+    for (j, (&t, &wk)) in GK15_X.iter().zip(GK15_WK.iter()).enumerate() {
+        let pts: &[f64] = if t == 0.0 {
+            &[c]
+        } else {
+            &[c - h * t, c + h * t]
+        };
+        for &x in pts {
+            let y = f(x);
+            k0 += wk * y;
+            k1 += wk * x * y;
+            if j % 2 == 1 {
+                let wg = GK15_WG[j / 2];
+                g0 += wg * y;
+                g1 += wg * x * y;
+            }
+        }
+    }
+    Gk15 {
+        k: (k0 * h, k1 * h),
+        d: (((k0 - g0) * h).abs(), ((k1 - g1) * h).abs()),
+    }
+}
+
+/// Whether a [`Gk15`] estimate meets the absolute tolerance `tol` (moment:
+/// `tol · xscale`). For an analytic integrand the Kronrod error is far below
+/// the Gauss–Kronrod difference `d`: it falls about like `d^1.7` relative to
+/// the integral (the 7-node Gauss error goes like ρ^-14, the 15-node
+/// Kronrod rule's like ρ^-24, so the ratio of exponents is 24/14 ≈ 1.7);
+/// QUADPACK's `(200·d/I)^1.5` is the same idea. Accepted when `d ≤ tol`,
+/// or when `I·(d/I)^1.7` is below a tenth of `tol`.
+fn gk_ok(g: &Gk15, tol: f64, xscale: f64) -> bool {
+    let i = g.k.0.abs();
+    let d1 = g.d.1 / xscale;
+    if g.d.0 <= tol && d1 <= tol {
+        return true;
+    }
+    let lim = 0.1 * tol;
+    i > 0.0 && i * (g.d.0 / i).powf(1.7) <= lim && i * (d1 / i).powf(1.7) <= lim
+}
+
+/// `(∫f, ∫x·f)` on `[a, b]` for an `f` analytic there, given its [`Gk15`]
+/// on the whole interval: accepted, or bisected until each part is.
+/// `scale` (an estimate of the whole domain's `∫|f|`) sets the absolute
+/// tolerance, as for [`integrate`].
+pub(crate) fn integrate_gk_from(
+    f: &mut dyn FnMut(f64) -> f64,
+    (a, b): (f64, f64),
+    first: Gk15,
+    scale: f64,
+    xscale: f64,
+) -> (f64, f64) {
+    let tol = (REL_TOL * scale).max(1e-300);
+    gk_adapt(f, a, b, first, tol, xscale, MAX_DEPTH)
+}
+
+fn gk_adapt(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    g: Gk15,
+    tol: f64,
+    xscale: f64,
+    depth: u32,
+) -> (f64, f64) {
+    let m = 0.5 * (a + b);
+    if depth == 0 || m <= a || m >= b || gk_ok(&g, tol, xscale) {
+        return g.k;
+    }
+    let l = gk15(f, a, m);
+    let r = gk15(f, m, b);
+    let p = gk_adapt(f, a, m, l, 0.5 * tol, xscale, depth - 1);
+    let q = gk_adapt(f, m, b, r, 0.5 * tol, xscale, depth - 1);
+    (p.0 + q.0, p.1 + q.1)
+}
+
 /// Integral defuzzifiers for an aggregate given pointwise.
 pub(crate) struct Generic<'a> {
     /// Sorted breakpoints, first = lo, last = hi.
@@ -537,6 +655,46 @@ mod tests {
             let want = 2f64.powi(2 * m as i32) / (2 * m) as f64;
             assert!((got - want).abs() < 1e-11 * want, "m={m} {got} {want}");
         }
+    }
+
+    #[test]
+    fn gauss_kronrod_is_exact_for_polynomials() {
+        // Kronrod: degree 23; the embedded 7-node Gauss rule: degree 13.
+        for deg in 0..=23 {
+            let mut f = |x: f64| x.powi(deg);
+            let g = gk15(&mut f, -0.5, 1.5);
+            let want = (1.5f64.powi(deg + 1) - (-0.5f64).powi(deg + 1)) / (deg + 1) as f64;
+            let want_x = (1.5f64.powi(deg + 2) - (-0.5f64).powi(deg + 2)) / (deg + 2) as f64;
+            assert!(
+                (g.k.0 - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "degree {deg}"
+            );
+            if deg < 23 {
+                assert!(
+                    (g.k.1 - want_x).abs() <= 1e-12 * want_x.abs().max(1.0),
+                    "x·x^{deg}"
+                );
+            }
+            if deg <= 13 {
+                assert!(
+                    g.d.0 <= 1e-12 * want.abs().max(1.0),
+                    "Gauss part, degree {deg}"
+                );
+            }
+        }
+        // Not exact beyond: the pair disagrees on x^30.
+        let g = gk15(&mut |x: f64| x.powi(30), -0.5, 1.5);
+        assert!(g.d.0 > 1e-6);
+    }
+
+    #[test]
+    fn gauss_kronrod_adaptive_meets_the_tolerance() {
+        let mut f = |x: f64| (-(x - 3.0) * (x - 3.0) / 0.08).exp();
+        let first = gk15(&mut f, 0.0, 10.0);
+        let (a, m) = integrate_gk_from(&mut f, (0.0, 10.0), first, 0.5, 10.0);
+        let want = (0.08f64 * std::f64::consts::PI).sqrt();
+        assert!((a - want).abs() <= 1e-10 * want, "{a} vs {want}");
+        assert!((m / a - 3.0).abs() <= 1e-10 * 3.0);
     }
 
     #[test]
