@@ -399,7 +399,10 @@ fn snorm(s: SNorm, a: f64, b: f64) -> f64 {
         SNorm::ProbabilisticSum => a + b - a * b,
         SNorm::EinsteinSum => (a + b) / (1.0 + a * b),
         SNorm::HamacherSum => {
-            if a * b == 1.0 {
+            // fuzzylite's `Op::isEq(a·b, 1)`, with its 1e-6 tolerance: the
+            // engine keeps that, and near a peak of 1 it moves the COG by
+            // about 1e-6.
+            if a * b == 1.0 || (a * b - 1.0).abs() < 1e-6 {
                 1.0
             } else {
                 (a + b - 2.0 * a * b) / (1.0 - a * b)
@@ -582,10 +585,11 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
     /// Curved terms (Gaussian, Bell, Cosine, mixed with PL ones): COG within
-    /// 1e-6 of the range (the brute force's own error is far smaller on these
-    /// continuous aggregates), or the PL test's 2e-5 when a rectangle or a
-    /// point list puts a jump in the aggregate (where the brute force's error
-    /// is O(range/N)).
+    /// 1e-8 of the range on continuous aggregates (the brute force's own
+    /// error reaches about 1e-9 of the range where a tiny clip level makes
+    /// ramps a few samples wide; checked against the closed form in such a
+    /// case), or the PL test's 2e-5 when a rectangle or a point list puts a
+    /// jump in the aggregate (where the brute force's error is O(range/N)).
     #[test]
     fn curved_cog_matches_brute_force(s in curved_system()) {
         let mut engine = Engine::compile(&build(&s), &EngineOptions::default()).unwrap();
@@ -603,7 +607,7 @@ proptest! {
                 let tol = match (jumps, cfg!(debug_assertions)) {
                     (true, false) => 2e-5,
                     (true, true) => 2e-4,
-                    (false, false) => 1e-9,
+                    (false, false) => 1e-8,
                     (false, true) => 1e-5,
                 } * (HI - LO);
                 prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");
@@ -615,7 +619,7 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
-    /// Curved terms under ASUM, ESUM, HSUM or SUM: COG within 1e-9 of the
+    /// Curved terms under ASUM, ESUM, HSUM or SUM: COG within 1e-8 of the
     /// range on continuous aggregates (2e-5 with a jump, as above).
     #[test]
     fn curved_sums_match_brute_force(s in curved_sum_system()) {
@@ -634,7 +638,7 @@ proptest! {
                 let tol = match (jumps, cfg!(debug_assertions)) {
                     (true, false) => 2e-5,
                     (true, true) => 2e-4,
-                    (false, false) => 1e-9,
+                    (false, false) => 1e-8,
                     (false, true) => 1e-5,
                 } * (HI - LO);
                 prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");

@@ -2,23 +2,37 @@
 //!
 //! Under MAX accumulation the aggregate is, on each piece between
 //! breakpoints, one activated term: either clipped flat at its degree (MIN) or
-//! following its own smooth shape. The breakpoints are the terms' kinks and
-//! peaks (a Gaussian's mean, a Bell's or Cosine's centre, …) plus the points
-//! where the highest activation changes or the highest one starts or stops
-//! being clipped; those are found by sampling the range at 64 points (at
-//! least 4 per elementary interval), halving a sample interval (up to 8
-//! times) wherever another activation changes by more than its distance below
-//! the highest one, and solving for each change with safeguarded regula falsi
-//! (Illinois) to full precision. Each piece is checked again at its ends and
-//! middle before it is integrated; a piece whose state still changes inside
-//! after 48 such splits is integrated as a whole aggregate by the adaptive
-//! rule. A flat piece then integrates in closed form, and so does a smooth
-//! piece of a Cosine term; other smooth pieces use the embedded
-//! Gauss–Legendre pair of [`super::quadrature`], evaluating only their own
-//! term. A change of the highest activation that starts and ends
-//! between two samples without showing in the values at the samples or at a
-//! peak (a term crossing above the highest one and back away from its own
-//! peak) is not resolved.
+//! following its own smooth shape. The breakpoints are found in three steps.
+//!
+//! 1. **Fixed points.** When every term's monotone pieces are known
+//!    ([`super::monotone`]: kinks, peaks, and the sigmoid pairs' extrema found
+//!    once when the engine is built), those points plus the closed-form clip
+//!    crossings (Gaussian, Cosine) split the range so that every activation
+//!    is monotone on each interval, and the samples are just these points
+//!    (and the points beside a jump). Otherwise (a `Function` term) the range
+//!    is sampled at 64 points as well, at least 4 per interval.
+//! 2. **Scan.** Between two samples the end values bound every monotone
+//!    activation. The interval is halved (up to 8 times) while another
+//!    activation could overtake the winner ([`close_call_monotone`]: its larger
+//!    end value exceeds the winner's smaller one) or, where the winner
+//!    changes, while a third activation could be highest in between
+//!    ([`third_party`]). A change is solved with safeguarded regula falsi
+//!    (Illinois) to 1e-13 of the range, and both sides of it are scanned
+//!    again, since the root found need not be the first one.
+//! 3. **Check.** Each piece is checked near its ends and in the middle
+//!    before it is integrated; a piece whose state still changes inside after
+//!    48 splits is integrated as a whole aggregate by the adaptive rule.
+//!
+//! Pieces are then integrated in two passes: flat pieces and the families
+//! with closed forms ([`Mf::area_moment`](super::membership::Mf::area_moment):
+//! Cosine, Gaussian, GaussianProduct, Spike, Concave, the polynomial shapes)
+//! exactly; the others (Bell, the sigmoids) get an 8-node estimate first,
+//! whose sum with the exact areas sets the absolute tolerance (1e-10
+//! relative) of the embedded Gauss–Legendre pair of [`super::quadrature`]
+//! (the adaptive rule for a Bell with a power singularity at its centre).
+//! What is not resolved: a change of the highest activation that starts and
+//! ends between two samples without showing in the bounds (only possible
+//! where the halving depth runs out).
 
 use super::compile::{Act, OutVar};
 use super::defuzz::{act_tnorm, keep_inside};
@@ -41,8 +55,11 @@ struct State {
 }
 
 fn value(o: &OutVar, a: &Act, x: f64, vars: Vars<'_>) -> (f64, bool) {
-    let mu = o.terms[a.term as usize].eval(x, 0.0, vars);
-    let clipped = a.act == Activation::Min && mu >= a.w;
+    let term = &o.terms[a.term as usize];
+    let mu = term.eval(x, 0.0, vars);
+    // A clip at (or above) the term's height never flattens it; counting it
+    // would make the state flicker on a peak that rounds to exactly w.
+    let clipped = a.act == Activation::Min && a.w < term.height && mu >= a.w;
     (tnorm(act_tnorm(a.act), mu, a.w), clipped)
 }
 
@@ -187,6 +204,14 @@ fn close_call_monotone(acts: &[Act], l: &[f64; MAXK], r: &[f64; MAXK], w: usize)
 
 type Sample<'a> = (f64, State, &'a [f64; MAXK]);
 
+/// What the scan knows about the activations, and how far it may chase.
+struct Mode {
+    /// Every activation is monotone between the breakpoints.
+    monotone: bool,
+    /// How many more switches one sample interval may still be split at.
+    hops: usize,
+}
+
 /// Records the switches between two samples: solved directly when the
 /// states differ and only the two winners can be involved, after halving
 /// the interval when a close call or a third activation could hide another
@@ -199,19 +224,25 @@ fn scan(
     (xa, sa, va): Sample<'_>,
     (xb, sb, vb): Sample<'_>,
     refine: u32,
-    monotone: bool,
+    mode: &mut Mode,
     extra: &mut Vec<f64>,
 ) {
     // Where the aggregate is zero the winner is only a tie-break: the
     // interval ends in (or starts from) zero rather than switching.
+    // It is unclipped there, though: a clip starting or ending inside is a
+    // change to find.
     let zero = |v: &[f64; MAXK], s: State| v.get(s.winner) == Some(&0.0);
+    let unclipped = |s: State| State {
+        winner: s.winner,
+        clipped: false,
+    };
     let (sa, sb) = match (zero(va, sa), zero(vb, sb)) {
-        (false, true) => (sa, sa),
-        (true, false) => (sb, sb),
+        (false, true) => (sa, unclipped(sa)),
+        (true, false) => (unclipped(sb), sb),
         _ => (sa, sb),
     };
     let suspect = if sa == sb {
-        if monotone {
+        if mode.monotone {
             close_call_monotone(acts, va, vb, sa.winner)
         } else {
             close_call(acts, va, vb, sa.winner)
@@ -230,7 +261,7 @@ fn scan(
             (xa, sa, va),
             (xm, sm, &vm),
             refine - 1,
-            monotone,
+            mode,
             extra,
         );
         scan(
@@ -240,27 +271,53 @@ fn scan(
             (xm, sm, &vm),
             (xb, sb, vb),
             refine - 1,
-            monotone,
+            mode,
             extra,
         );
         return;
     }
-    // Several changes may fall between two samples: after each one, look
-    // again from just right of it.
-    let (mut from, mut s_from) = (xa, sa);
-    for _ in 0..acts.len() + 2 {
-        if s_from == sb {
-            break;
-        }
-        let r = switch_point(o, acts, vars, from, xb, s_from, sb);
-        extra.push(r);
-        let probe = r + ((xb - r) * 1e-9).max(X_TOL * (o.hi - o.lo));
-        if probe >= xb {
-            break;
-        }
-        from = r;
-        s_from = state(o, acts, probe, vars).0;
+    // A change, then both sides of it as new sample intervals, from just
+    // left and just right of it: the root found need not be the first one
+    // (the same two terms may cross three times), and a close call or a
+    // third activation on either side is checked again.
+    if sa == sb || mode.hops == 0 {
+        return;
     }
+    let r = switch_point(o, acts, vars, xa, xb, sa, sb);
+    extra.push(r);
+    let gap = X_TOL * (o.hi - o.lo);
+    mode.hops -= 1;
+    let left = r - ((r - xa) * 1e-9).max(gap);
+    if left > xa {
+        let mut vl = [0.0f64; MAXK];
+        let (sl, _) = values(o, acts, left, vars, &mut vl);
+        scan(
+            o,
+            acts,
+            vars,
+            (xa, sa, va),
+            (left, sl, &vl),
+            refine,
+            mode,
+            extra,
+        );
+    }
+    let right = r + ((xb - r) * 1e-9).max(gap);
+    if right < xb {
+        let mut vr = [0.0f64; MAXK];
+        let (sr, _) = values(o, acts, right, vars, &mut vr);
+        scan(
+            o,
+            acts,
+            vars,
+            (right, sr, &vr),
+            (xb, sb, vb),
+            refine,
+            mode,
+            extra,
+        );
+    }
+    mode.hops += 1;
 }
 
 /// The first point in `[a, b]` where the state changes from `sa` (at `a`)
@@ -378,9 +435,14 @@ fn classify(
     let (sa, va) = state(o, acts, a + eps, vars);
     let (sm, v) = state(o, acts, m, vars);
     let (sb, vb) = state(o, acts, b - eps, vars);
-    // A zero end says nothing about the winner (a tie-break among zeros).
-    let sa = if va == 0.0 { sm } else { sa };
-    let sb = if vb == 0.0 { sm } else { sb };
+    // A zero end says nothing about the winner (a tie-break among zeros),
+    // only that it is not clipped there.
+    let unclipped = State {
+        winner: sm.winner,
+        clipped: false,
+    };
+    let sa = if va == 0.0 { unclipped } else { sa };
+    let sb = if vb == 0.0 { unclipped } else { sb };
     if depth > 0 && (sa != sm || sm != sb) {
         let r = if sa != sm {
             switch_point(o, acts, vars, a + eps, m, sa, sm)
@@ -536,6 +598,10 @@ pub(crate) fn max_centroid(
     let (mut sp, _) = values(o, acts, brk[0], vars, va);
     let mut xp = brk[0];
     let mut inside = [0.0f64; 3];
+    let mut mode = Mode {
+        monotone: mono.is_some(),
+        hops: acts.len() + 2,
+    };
     for w in brk.windows(2) {
         let (a, b) = (w[0], w[1]);
         // The sample points after `a` in this window, ending with `b`.
@@ -574,7 +640,7 @@ pub(crate) fn max_centroid(
                 (xp, sp, va),
                 (x, st, vb),
                 REFINE,
-                mono.is_some(),
+                &mut mode,
                 extra,
             );
             sp = st;

@@ -13,7 +13,8 @@
 //! Two passes: the first evaluates a Gauss–Kronrod 7/15 pair on each piece,
 //! and the sum of those areas sets the absolute tolerance; the second
 //! accepts each piece's estimate or bisects it until it meets the tolerance
-//! (for the smooth S-norms; the others use the adaptive rule).
+//! (for the smooth S-norms on analytic pieces; the others, and pieces with a
+//! Bell whose centre is a power singularity, use the adaptive rule).
 
 use super::compile::{Act, OutVar};
 use super::defuzz::act_tnorm;
@@ -151,8 +152,16 @@ pub(crate) fn centroid(
             first.k
         } else {
             p.on(w[0], w[1]);
+            let analytic = p.varying[..p.n]
+                .iter()
+                .all(|&i| o.terms[acts[i as usize].term as usize].analytic_between_kinks());
             let mut f = |x: f64| p.eval(x);
             match quad {
+                Quad::Smooth(_, lo) if !analytic => {
+                    // A power singularity at a Bell's centre: the embedded
+                    // pair's error estimate does not hold there.
+                    integrate(&mut f, w[0], w[1], Quad::Adaptive(lo), scale, xs)
+                }
                 Quad::Smooth(..) => integrate_gk_from(&mut f, (w[0], w[1]), first, scale, xs),
                 _ => integrate(&mut f, w[0], w[1], quad, scale, xs),
             }
