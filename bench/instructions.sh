@@ -8,8 +8,11 @@
 #
 # Without arguments: the files of bench/vs_fuzzylite.sh. Environment: FCL (the
 # fcl binary, default: built in release), OTHER (a second fcl binary: adds a
-# column of its counts and the ratio OTHER / FCL), PASSES (passes over the
-# 1000 random rows, default 3), RESOLUTION (pass --resolution N).
+# column of its counts and the ratio OTHER / FCL), FUZZYLITE=1 (adds the
+# instructions of one evaluation by `fuzzylite benchmark` at its default
+# resolution 100, on 200 random rows within the input ranges, and the ratio
+# fuzzylite / FCL), PASSES (passes over the 1000 random rows, default 3),
+# RESOLUTION (pass --resolution N).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PASSES=${PASSES:-3}
@@ -50,19 +53,48 @@ per_eval() {
   awk -v ir="$ir" -v n="$evals" 'BEGIN { printf "%.0f\n", ir / n }'
 }
 
-if [ -n "${OTHER:-}" ]; then
-  printf '%-28s %14s %14s %8s\n' file 'fcl instr' 'other instr' 'other/fcl'
-else
-  printf '%-28s %14s\n' file 'fcl instr'
-fi
+# Prints fuzzylite's instructions per evaluation on file $1: the difference
+# between 3 passes and 1 pass of `fuzzylite benchmark` over 200 random rows,
+# so start-up and import cancel out.
+fuzzylite_per_eval() {
+  local fll="$work/fl.fll" fld="$work/fl.fld" rows=200 c1 c3
+  fuzzylite -i "$1" -if fcl -o "$fll" -of fll -decimals 12 >/dev/null
+  awk -v rows="$rows" -v seed=42 '
+    /^InputVariable:/ { n++; name[n] = $2; in_input = 1; next }
+    /^[A-Za-z]/ { in_input = 0 }
+    in_input && $1 == "range:" { lo[n] = $2; hi[n] = $3 }
+    END {
+      srand(seed)
+      for (i = 1; i <= n; i++) printf "%s%s", name[i], (i < n ? " " : "\n")
+      for (r = 0; r < rows; r++)
+        for (i = 1; i <= n; i++)
+          printf "%.17g%s", lo[i] + (hi[i] - lo[i]) * rand(), (i < n ? " " : "\n")
+    }' "$fll" >"$fld"
+  c1=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null fuzzylite benchmark "$fll" "$fld" 1 2>&1 >/dev/null |
+    sed -n 's/.*Collected : //p')
+  c3=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null fuzzylite benchmark "$fll" "$fld" 3 2>&1 >/dev/null |
+    sed -n 's/.*Collected : //p')
+  awk -v a="$c1" -v b="$c3" -v n="$rows" 'BEGIN { printf "%.0f\n", (b - a) / (2 * n) }'
+}
+
+header=(file 'fcl instr')
+[ -n "${OTHER:-}" ] && header+=('other instr' 'other/fcl')
+[ -n "${FUZZYLITE:-}" ] && header+=('fuzzylite instr' 'fuzzylite/fcl')
+printf '%-28s' "${header[0]}"
+printf ' %15s' "${header[@]:1}"
+printf '\n'
 for f in "${files[@]}"; do
   name=$(basename "$f" .fcl)
   a=$(per_eval "$FCL" "$f")
+  printf '%-28s %15s' "$name" "$a"
   if [ -n "${OTHER:-}" ]; then
     b=$(per_eval "$OTHER" "$f")
-    printf '%-28s %14s %14s %8.2f\n' "$name" "$a" "$b" "$(awk -v a="$a" -v b="$b" 'BEGIN { print b / a }')"
-  else
-    printf '%-28s %14s\n' "$name" "$a"
+    printf ' %15s %15.2f' "$b" "$(awk -v a="$a" -v b="$b" 'BEGIN { print b / a }')"
   fi
+  if [ -n "${FUZZYLITE:-}" ]; then
+    c=$(fuzzylite_per_eval "$f")
+    printf ' %15s %15.2f' "$c" "$(awk -v a="$a" -v c="$c" 'BEGIN { print c / a }')"
+  fi
+  printf '\n'
 done
 echo "instructions per Engine::evaluate call (callgrind), $PASSES passes over 1000 random rows"
