@@ -59,17 +59,7 @@ per_eval() {
 fuzzylite_per_eval() {
   local fll="$work/fl.fll" fld="$work/fl.fld" rows=200 c1 c3
   fuzzylite -i "$1" -if fcl -o "$fll" -of fll -decimals 12 >/dev/null
-  awk -v rows="$rows" -v seed=42 '
-    /^InputVariable:/ { n++; name[n] = $2; in_input = 1; next }
-    /^[A-Za-z]/ { in_input = 0 }
-    in_input && $1 == "range:" { lo[n] = $2; hi[n] = $3 }
-    END {
-      srand(seed)
-      for (i = 1; i <= n; i++) printf "%s%s", name[i], (i < n ? " " : "\n")
-      for (r = 0; r < rows; r++)
-        for (i = 1; i <= n; i++)
-          printf "%.17g%s", lo[i] + (hi[i] - lo[i]) * rand(), (i < n ? " " : "\n")
-    }' "$fll" >"$fld"
+  awk -v rows="$rows" -v seed=42 -f bench/random_rows.awk "$fll" >"$fld"
   c1=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null fuzzylite benchmark "$fll" "$fld" 1 2>&1 >/dev/null |
     sed -n 's/.*Collected : //p')
   c3=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null fuzzylite benchmark "$fll" "$fld" 3 2>&1 >/dev/null |

@@ -80,17 +80,7 @@ for f in "${files[@]}"; do
   fi
   # The same random rows for both engines, uniform within each input's RANGE.
   inputs="$work/$name.fld"
-  awk -v rows="$ROWS" -v seed="$SEED" '
-    /^InputVariable:/ { n++; name[n] = $2; in_input = 1; next }
-    /^[A-Za-z]/ { in_input = 0 }
-    in_input && $1 == "range:" { lo[n] = $2; hi[n] = $3 }
-    END {
-      srand(seed)
-      for (i = 1; i <= n; i++) printf "%s%s", name[i], (i < n ? " " : "\n")
-      for (r = 0; r < rows; r++)
-        for (i = 1; i <= n; i++)
-          printf "%.17g%s", lo[i] + (hi[i] - lo[i]) * rand(), (i < n ? " " : "\n")
-    }' "$fll" > "$inputs"
+  awk -v rows="$ROWS" -v seed="$SEED" -f bench/random_rows.awk "$fll" > "$inputs"
   n_inputs=$(grep -c '^InputVariable:' "$fll")
   n_rules=$(grep -c '^  rule:' "$fll")
   fl=$(fuzzylite_ns "$fll" "$inputs")

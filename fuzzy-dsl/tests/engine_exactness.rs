@@ -581,6 +581,38 @@ proptest! {
     }
 }
 
+/// The exact COG of a curved system against the brute force: within 1e-8
+/// of the range on continuous aggregates, 2e-5 where a rectangle or a point
+/// list puts a jump in the aggregate (the brute force errs by O(range/N)
+/// there); looser in debug builds, which sample less.
+fn check_curved_cog(s: &System) -> Result<(), TestCaseError> {
+    let mut engine = Engine::compile(&build(s), &EngineOptions::default()).unwrap();
+    let mut out = [0.0];
+    engine.evaluate(&[s.a, s.b], &mut out);
+    let got = out[0];
+    match brute_force(s, samples()) {
+        None => prop_assert!(got.is_nan()),
+        Some(want) if want.is_nan() => prop_assert!(got.is_nan()),
+        Some(want) => {
+            let jumps = s
+                .out_terms
+                .iter()
+                .any(|t| matches!(t, Shape::Rect(..) | Shape::Points(..)));
+            let tol = match (jumps, cfg!(debug_assertions)) {
+                (true, false) => 2e-5,
+                (true, true) => 2e-4,
+                (false, false) => 1e-8,
+                (false, true) => 1e-5,
+            } * (HI - LO);
+            prop_assert!(
+                (got - want).abs() <= tol,
+                "exact {got} vs brute force {want}"
+            );
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
@@ -592,27 +624,7 @@ proptest! {
     /// jump in the aggregate (where the brute force's error is O(range/N)).
     #[test]
     fn curved_cog_matches_brute_force(s in curved_system()) {
-        let mut engine = Engine::compile(&build(&s), &EngineOptions::default()).unwrap();
-        let mut out = [0.0];
-        engine.evaluate(&[s.a, s.b], &mut out);
-        let got = out[0];
-        match brute_force(&s, samples()) {
-            None => prop_assert!(got.is_nan()),
-            Some(want) if want.is_nan() => prop_assert!(got.is_nan()),
-            Some(want) => {
-                let jumps = s
-                    .out_terms
-                    .iter()
-                    .any(|t| matches!(t, Shape::Rect(..) | Shape::Points(..)));
-                let tol = match (jumps, cfg!(debug_assertions)) {
-                    (true, false) => 2e-5,
-                    (true, true) => 2e-4,
-                    (false, false) => 1e-8,
-                    (false, true) => 1e-5,
-                } * (HI - LO);
-                prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");
-            }
-        }
+        check_curved_cog(&s)?;
     }
 }
 
@@ -623,26 +635,6 @@ proptest! {
     /// range on continuous aggregates (2e-5 with a jump, as above).
     #[test]
     fn curved_sums_match_brute_force(s in curved_sum_system()) {
-        let mut engine = Engine::compile(&build(&s), &EngineOptions::default()).unwrap();
-        let mut out = [0.0];
-        engine.evaluate(&[s.a, s.b], &mut out);
-        let got = out[0];
-        match brute_force(&s, samples()) {
-            None => prop_assert!(got.is_nan()),
-            Some(want) if want.is_nan() => prop_assert!(got.is_nan()),
-            Some(want) => {
-                let jumps = s
-                    .out_terms
-                    .iter()
-                    .any(|t| matches!(t, Shape::Rect(..) | Shape::Points(..)));
-                let tol = match (jumps, cfg!(debug_assertions)) {
-                    (true, false) => 2e-5,
-                    (true, true) => 2e-4,
-                    (false, false) => 1e-8,
-                    (false, true) => 1e-5,
-                } * (HI - LO);
-                prop_assert!((got - want).abs() <= tol, "exact {got} vs brute force {want}");
-            }
-        }
+        check_curved_cog(&s)?;
     }
 }

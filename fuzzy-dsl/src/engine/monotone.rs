@@ -16,6 +16,7 @@
 //! pieces, and the caller falls back to sampling the whole range.
 
 use super::membership::{Mf, Shape, Vars};
+use super::quadrature::golden_arg;
 
 /// Samples over the range for the numerical extremum search.
 const EXTREMUM_SAMPLES: usize = 4096;
@@ -95,43 +96,13 @@ fn numeric_extrema(mf: &Mf, lo: f64, hi: f64, out: &mut Vec<f64>) {
         // Rounding noise on a saturated stretch is not an extremum.
         let real = (cur - prev).abs().max((cur - next).abs()) > 1e-13;
         if real && cur > prev && cur >= next {
-            out.push(golden(&|x| -f(x), a, b));
+            out.push(golden_arg(&mut |x| f(x), a, b));
         } else if real && cur < prev && cur <= next {
-            out.push(golden(&f, a, b));
+            out.push(golden_arg(&mut |x| -f(x), a, b));
         }
         prev = cur;
         cur = next;
     }
-}
-
-/// The minimiser of a unimodal `f` on `[a, b]` by golden-section search.
-fn golden(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let r = 0.5 * (5f64.sqrt() - 1.0);
-    let mut c = b - r * (b - a);
-    let mut d = a + r * (b - a);
-    let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..200 {
-        if b - a <= 4.0 * f64::EPSILON * a.abs().max(b.abs()).max(f64::MIN_POSITIVE) {
-            break;
-        }
-        if fc <= fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - r * (b - a);
-            fc = f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + r * (b - a);
-            fd = f(d);
-        }
-        if c >= d {
-            break;
-        }
-    }
-    0.5 * (a + b)
 }
 
 #[cfg(test)]

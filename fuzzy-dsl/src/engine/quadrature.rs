@@ -606,7 +606,7 @@ fn edge(f: &mut dyn FnMut(f64) -> f64, inside: f64, outside: f64, thr: f64) -> f
 }
 
 /// The arg max of f on `[a, b]` by golden-section search.
-fn golden_arg(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> f64 {
+pub(crate) fn golden_arg(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> f64 {
     let g = 0.5 * (5f64.sqrt() - 1.0);
     let (mut a, mut b) = (a, b);
     let mut c = b - g * (b - a);
