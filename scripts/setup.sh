@@ -15,6 +15,8 @@ if [ ${#need_apt[@]} -gt 0 ]; then
 fi
 
 if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, fmu_manipulation_toolbox" 2>/dev/null; then
+  # A dangling link or a half-made venv would make `venv` fail with "File exists".
+  rm -rf .venv
   python3 -m venv .venv
   .venv/bin/pip install -q --disable-pip-version-check fmpy==0.3.32 fmu-manipulation-toolbox==2.0
 fi
