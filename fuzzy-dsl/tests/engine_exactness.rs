@@ -193,7 +193,26 @@ fn curved_shape() -> impl Strategy<Value = Shape> {
 
 /// Random systems with curved output terms, MAX accumulation and COG.
 fn curved_system() -> impl Strategy<Value = System> {
-    prop::collection::vec(curved_shape(), 1..5).prop_flat_map(|out_terms| {
+    max_cog_system(prop::collection::vec(curved_shape(), 1..5))
+}
+
+/// Random systems whose output terms are all Gaussians, or all Cosines of
+/// one width, under MAX and COG: the closed-form path of the engine.
+fn closed_family_system() -> impl Strategy<Value = System> {
+    let gaussians = prop::collection::vec(
+        (-1.0f64..11.0, 0.1f64..3.0).prop_map(|(m, s)| Shape::Gauss(m, s)),
+        1..6,
+    );
+    let cosines = (0.5f64..8.0).prop_flat_map(|w| {
+        prop::collection::vec((-1.0f64..11.0).prop_map(move |c| Shape::Cos(c, w)), 1..6)
+    });
+    max_cog_system(prop_oneof![gaussians, cosines])
+}
+
+/// Rules, activation (MIN or PROD) and inputs for the given output terms,
+/// under MAX accumulation and COG.
+fn max_cog_system(terms: impl Strategy<Value = Vec<Shape>>) -> impl Strategy<Value = System> {
+    terms.prop_flat_map(|out_terms| {
         let n = out_terms.len();
         (
             Just(out_terms),
@@ -624,6 +643,17 @@ proptest! {
     /// jump in the aggregate (where the brute force's error is O(range/N)).
     #[test]
     fn curved_cog_matches_brute_force(s in curved_system()) {
+        check_curved_cog(&s)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// Only Gaussians, or only Cosines of one width, under MAX: the
+    /// closed-form centroid within 1e-8 of the range.
+    #[test]
+    fn closed_form_max_cog_matches_brute_force(s in closed_family_system()) {
         check_curved_cog(&s)?;
     }
 }

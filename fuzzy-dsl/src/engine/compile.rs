@@ -86,6 +86,9 @@ pub(crate) struct OutVar {
     /// ([`super::monotone`]); `None` when some term has none (or the range
     /// is not finite), and for all-PL outputs, which never need them.
     pub mono: Option<Vec<super::monotone::Monotone>>,
+    /// Some when every term is a Gaussian, or a Cosine of one width: then a
+    /// MAX centroid has a closed form ([`super::closed_max`]).
+    pub closed: Option<super::closed_max::Family>,
     /// Fired conclusions of the current evaluation (capacity reserved).
     pub acts: Vec<Act>,
     /// Per term: aggregated activation degree, read by chained antecedents.
@@ -330,6 +333,11 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
                 .map(|t| super::monotone::Monotone::of(t, lo, hi))
                 .collect::<Option<Vec<_>>>()
         };
+        let closed = if finite && !all_pl {
+            super::closed_max::Family::of(&terms)
+        } else {
+            None
+        };
         let mono_points = mono
             .as_ref()
             .map_or(0, |m| m.iter().map(|t| t.points.len()).max().unwrap_or(0));
@@ -374,6 +382,7 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
             singles,
             grid,
             mono,
+            closed,
             acts: Vec::with_capacity(n_acts),
             deg,
         });

@@ -3,12 +3,12 @@
 //! or fuzzylite's sampled loops.
 
 use super::compile::{Act, IntegralKind, Method, OutVar};
-use super::curved;
 use super::membership::{knots_right, Vars};
 use super::norms::{snorm, tnorm};
 use super::pl::{self, snorm_keeps_pl, Pt};
 use super::quadrature::{Generic, Gk15, Quad};
 use super::sweep::{self, Piece};
+use super::{closed_max, curved};
 use super::{piecewise_cog, sampled, weighted};
 use crate::model::{Activation, SNorm, TNorm};
 
@@ -32,6 +32,9 @@ pub(crate) struct Scratch {
     pub curved: Vec<curved::CurvedPiece>,
     /// First-pass estimates of the piecewise COG.
     pub gk: Vec<Gk15>,
+    /// Activations and candidate points of the closed-form MAX centroid.
+    pub closed: Vec<closed_max::Curve>,
+    pub closed_pts: Vec<f64>,
 }
 
 impl Scratch {
@@ -51,6 +54,8 @@ impl Scratch {
             ts: Vec::with_capacity(N_ACT * terms + 2),
             curved: Vec::with_capacity(2 * brk),
             gk: Vec::with_capacity(2 * brk),
+            closed: Vec::with_capacity((N_ACT * terms).min(closed_max::MAX_CLOSED)),
+            closed_pts: Vec::with_capacity(closed_max::points_capacity(N_ACT * terms)),
         }
     }
 }
@@ -235,6 +240,14 @@ fn quadrature(
     if o.agg == SNorm::Max {
         merge_max(o, s);
         if kind == IntegralKind::Cog {
+            if let Some(family) = o.closed {
+                let (c, pts) = (&mut s.closed, &mut s.closed_pts);
+                let acts = &s.merged;
+                if let Some(r) = closed_max::centroid(family, &o.terms, acts, (o.lo, o.hi), c, pts)
+                {
+                    return r;
+                }
+            }
             return curved::max_centroid(
                 o,
                 &s.merged,

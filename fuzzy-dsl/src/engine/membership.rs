@@ -597,22 +597,7 @@ impl Mf {
         let h = self.height;
         let mid = 0.5 * (a + b);
         match self.shape {
-            Shape::Cosine { center, width } if width > 0.0 && width.is_finite() => {
-                // Zero outside its support.
-                let (lo, hi) = (a.max(center - 0.5 * width), b.min(center + 0.5 * width));
-                if hi <= lo {
-                    return Some((0.0, 0.0));
-                }
-                let k = std::f64::consts::TAU / width;
-                let f = |x: f64| {
-                    let (s, c) = (k * (x - center)).sin_cos();
-                    (x + s / k, 0.5 * x * x + x * s / k + c / (k * k))
-                };
-                let (f1, g1) = f(hi);
-                let (f0, g0) = f(lo);
-                let h = 0.5 * h;
-                Some((h * (f1 - f0), h * (g1 - g0)))
-            }
+            Shape::Cosine { center, width } => cosine_area_moment(h, center, width, a, b),
             Shape::Gaussian { mean, sigma } => gaussian_area_moment(h, mean, sigma, a, b),
             Shape::GaussianProduct { ma, sa, mb, sb } => {
                 let (left, right) = (mid < ma, mid > mb);
@@ -745,7 +730,45 @@ const GL4: [(f64, f64); 4] = [
 ];
 
 /// `(∫, ∫x·)` over `[a, b]` of `h·exp(−(x − m)²/2σ²)`.
-fn gaussian_area_moment(h: f64, m: f64, sigma: f64, a: f64, b: f64) -> Option<(f64, f64)> {
+/// `(∫μ, ∫x·μ)` over `[a, b]` of the Cosine `h·½(1 + cos(2π(x − c)/W))`,
+/// zero outside `c ± W/2`; `None` for a width that is not positive and finite.
+pub(crate) fn cosine_area_moment(
+    h: f64,
+    center: f64,
+    width: f64,
+    a: f64,
+    b: f64,
+) -> Option<(f64, f64)> {
+    if !(width > 0.0 && width.is_finite()) {
+        return None;
+    }
+    let (lo, hi) = (a.max(center - 0.5 * width), b.min(center + 0.5 * width));
+    if hi <= lo {
+        return Some((0.0, 0.0));
+    }
+    let k = std::f64::consts::TAU / width;
+    // Antiderivatives in y = x − c, so that a far centre costs no precision.
+    let f = |x: f64| {
+        let y = x - center;
+        let (s, c) = (k * y).sin_cos();
+        (y + s / k, 0.5 * y * y + y * s / k + c / (k * k))
+    };
+    let (f1, g1) = f(hi);
+    let (f0, g0) = f(lo);
+    let h = 0.5 * h;
+    let area = h * (f1 - f0);
+    // ∫x·μ = c·∫μ + ∫y·μ.
+    Some((area, center * area + h * (g1 - g0)))
+}
+
+/// `(∫μ, ∫x·μ)` over `[a, b]` of the Gaussian `h·exp(−(x − m)²/2σ²)`.
+pub(crate) fn gaussian_area_moment(
+    h: f64,
+    m: f64,
+    sigma: f64,
+    a: f64,
+    b: f64,
+) -> Option<(f64, f64)> {
     let s = sigma.abs();
     if !(s > 0.0 && s.is_finite() && m.is_finite()) {
         return None;

@@ -66,7 +66,10 @@
 //!   integrated with a Gauss–Legendre rule of sufficient degree (exact); under
 //!   ESUM/HSUM and for curved terms adaptive quadrature reaches a relative
 //!   1e-10 (module `engine::quadrature`; COG under MAX piece by piece, module
-//!   `engine::curved`).
+//!   `engine::curved`). COG under MAX of only Gaussians, or only Cosines of
+//!   one width, with MIN or PROD activation has a closed form: every
+//!   crossing and every piece's integral is known exactly (module
+//!   `engine::closed_max`).
 //! * **COGS, WeightedAverage, WeightedSum** are fuzzylite's weighted
 //!   defuzzifiers over every fired conclusion: Sugeno Constant/Linear/Function
 //!   terms, singletons, and Tsukamoto for monotonic terms (module `engine::weighted`).
@@ -76,6 +79,7 @@
 //!   defuzzifiers by fuzzylite's n-sample midpoint loops (module `engine::sampled`),
 //!   which reproduces fuzzylite's outputs bit for bit.
 
+mod closed_max;
 mod compile;
 mod curved;
 mod defuzz;
