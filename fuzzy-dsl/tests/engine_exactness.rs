@@ -199,14 +199,7 @@ fn curved_system() -> impl Strategy<Value = System> {
 /// Random systems whose output terms are all Gaussians, or all Cosines of
 /// one width, under MAX and COG: the closed-form path of the engine.
 fn closed_family_system() -> impl Strategy<Value = System> {
-    let gaussians = prop::collection::vec(
-        (-1.0f64..11.0, 0.1f64..3.0).prop_map(|(m, s)| Shape::Gauss(m, s)),
-        1..6,
-    );
-    let cosines = (0.5f64..8.0).prop_flat_map(|w| {
-        prop::collection::vec((-1.0f64..11.0).prop_map(move |c| Shape::Cos(c, w)), 1..6)
-    });
-    max_cog_system(prop_oneof![gaussians, cosines])
+    max_cog_system(closed_family_terms())
 }
 
 /// Rules, activation (MIN or PROD) and inputs for the given output terms,
@@ -236,7 +229,26 @@ fn max_cog_system(terms: impl Strategy<Value = Vec<Shape>>) -> impl Strategy<Val
 /// Random systems with curved output terms accumulated by a smooth S-norm
 /// (ASUM, ESUM, HSUM, SUM) and COG: the piecewise path.
 fn curved_sum_system() -> impl Strategy<Value = System> {
-    prop::collection::vec(curved_shape(), 1..5).prop_flat_map(|out_terms| {
+    sum_cog_system(prop::collection::vec(curved_shape(), 1..5))
+}
+
+/// Output terms of one closed family (only Gaussians, or only Cosines of
+/// one width).
+fn closed_family_terms() -> impl Strategy<Value = Vec<Shape>> {
+    let gaussians = prop::collection::vec(
+        (-1.0f64..11.0, 0.1f64..3.0).prop_map(|(m, s)| Shape::Gauss(m, s)),
+        1..6,
+    );
+    let cosines = (0.5f64..8.0).prop_flat_map(|w| {
+        prop::collection::vec((-1.0f64..11.0).prop_map(move |c| Shape::Cos(c, w)), 1..6)
+    });
+    prop_oneof![gaussians, cosines]
+}
+
+/// Rules, activation (MIN or PROD), a smooth S-norm (ASUM, ESUM, HSUM, SUM)
+/// and inputs for the given output terms, with COG.
+fn sum_cog_system(terms: impl Strategy<Value = Vec<Shape>>) -> impl Strategy<Value = System> {
+    terms.prop_flat_map(|out_terms| {
         let n = out_terms.len();
         (
             Just(out_terms),
@@ -665,6 +677,18 @@ proptest! {
     /// range on continuous aggregates (2e-5 with a jump, as above).
     #[test]
     fn curved_sums_match_brute_force(s in curved_sum_system()) {
+        check_curved_cog(&s)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// Only Gaussians, or only Cosines of one width, under ASUM, ESUM, HSUM
+    /// or SUM (the closed forms of SUM, and of ASUM over Gaussians): COG
+    /// within 1e-8 of the range.
+    #[test]
+    fn closed_form_sums_match_brute_force(s in sum_cog_system(closed_family_terms())) {
         check_curved_cog(&s)?;
     }
 }

@@ -71,27 +71,27 @@ impl Family {
 /// top `level` over `clip` when it is clipped.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Curve {
-    c: f64,
+    pub c: f64,
     /// Gaussian: |σ|; Cosine: half the width.
-    spread: f64,
-    s: f64,
+    pub spread: f64,
+    pub s: f64,
     /// `ln s` and `ln level` for Gaussians, which compare in the log domain
     /// (Cosines: `s` and `level` again, unused).
-    ln_s: f64,
+    pub ln_s: f64,
     /// The clipping level, `+∞` when the curve is not clipped.
-    level: f64,
-    ln_level: f64,
+    pub level: f64,
+    pub ln_level: f64,
     /// Where the curve is at or above `level` (empty when not clipped).
-    clip: (f64, f64),
+    pub clip: (f64, f64),
 }
 
 impl Curve {
-    fn clipped(&self) -> bool {
+    pub(crate) fn clipped(&self) -> bool {
         self.level.is_finite()
     }
 
     /// Strictly inside the flat top.
-    fn in_top(&self, x: f64) -> bool {
+    pub(crate) fn in_top(&self, x: f64) -> bool {
         x > self.clip.0 && x < self.clip.1
     }
 }
@@ -121,6 +121,60 @@ pub(crate) fn centroid(
     curves: &mut Vec<Curve>,
     pts: &mut Vec<f64>,
 ) -> Option<f64> {
+    let k = curves_of(family, terms, acts, curves)?;
+    candidates(family, k, curves, (lo, hi), pts);
+    let (mut area, mut moment) = (0.0, 0.0);
+    let mut add = |top: Top, a: f64, b: f64| {
+        let (da, dm) = match top {
+            Top::Zero => return,
+            Top::Flat(i) => {
+                let v = curves[i].level;
+                (v * (b - a), v * 0.5 * (b - a) * (a + b))
+            }
+            Top::Curve(i) => curve_area_moment(family, &curves[i], a, b),
+        };
+        area += da;
+        moment += dm;
+    };
+    let mut run: Option<(Top, f64)> = None;
+    for w in pts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b <= a {
+            continue;
+        }
+        let top = top_at(family, k, curves, 0.5 * (a + b));
+        match run {
+            Some((t, _)) if t == top => {}
+            Some((t, start)) => {
+                add(t, start, a);
+                run = Some((top, a));
+            }
+            None => run = Some((top, a)),
+        }
+    }
+    if let Some((t, start)) = run {
+        add(t, start, hi);
+    }
+    Some(moment / area)
+}
+
+/// The wavenumber `2π/W` of a Cosine family (0 for Gaussians).
+pub(crate) fn wavenumber(family: Family) -> f64 {
+    match family {
+        Family::Gaussian => 0.0,
+        Family::Cosine { width } => std::f64::consts::TAU / width,
+    }
+}
+
+/// Fills `curves` with one [`Curve`] per activation and returns the
+/// family's [`wavenumber`]; `None` when an activation is neither MIN nor
+/// PROD, or there are more than [`MAX_CLOSED`].
+pub(crate) fn curves_of(
+    family: Family,
+    terms: &[Mf],
+    acts: &[Act],
+    curves: &mut Vec<Curve>,
+) -> Option<f64> {
     if acts.len() > MAX_CLOSED
         || acts
             .iter()
@@ -128,10 +182,7 @@ pub(crate) fn centroid(
     {
         return None;
     }
-    let k = match family {
-        Family::Gaussian => 0.0,
-        Family::Cosine { width } => std::f64::consts::TAU / width,
-    };
+    let k = wavenumber(family);
     curves.clear();
     for a in acts {
         let t = &terms[a.term as usize];
@@ -166,47 +217,16 @@ pub(crate) fn centroid(
         }
         curves.push(curve);
     }
-    candidates(family, k, curves, (lo, hi), pts);
-    let (mut area, mut moment) = (0.0, 0.0);
-    let mut add = |top: Top, a: f64, b: f64| {
-        let (da, dm) = match top {
-            Top::Zero => return,
-            Top::Flat(i) => {
-                let v = curves[i].level;
-                (v * (b - a), v * 0.5 * (b - a) * (a + b))
-            }
-            Top::Curve(i) => {
-                let q = &curves[i];
-                let r = match family {
-                    Family::Gaussian => gaussian_area_moment(q.s, q.c, q.spread, a, b),
-                    Family::Cosine { .. } => cosine_area_moment(q.s, q.c, 2.0 * q.spread, a, b),
-                };
-                r.unwrap_or((f64::NAN, f64::NAN))
-            }
-        };
-        area += da;
-        moment += dm;
-    };
-    let mut run: Option<(Top, f64)> = None;
-    for w in pts.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        if b <= a {
-            continue;
-        }
-        let top = top_at(family, k, curves, 0.5 * (a + b));
-        match run {
-            Some((t, _)) if t == top => {}
-            Some((t, start)) => {
-                add(t, start, a);
-                run = Some((top, a));
-            }
-            None => run = Some((top, a)),
-        }
+    Some(k)
+}
+
+/// `(∫, ∫x·)` of the curve (not clipped) over `[a, b]`.
+pub(crate) fn curve_area_moment(family: Family, q: &Curve, a: f64, b: f64) -> (f64, f64) {
+    match family {
+        Family::Gaussian => gaussian_area_moment(q.s, q.c, q.spread, a, b),
+        Family::Cosine { .. } => cosine_area_moment(q.s, q.c, 2.0 * q.spread, a, b),
     }
-    if let Some((t, start)) = run {
-        add(t, start, hi);
-    }
-    Some(moment / area)
+    .unwrap_or((f64::NAN, f64::NAN))
 }
 
 /// Half the width of the set where `curve ≥ v` (`0 < v < s`), around its centre.

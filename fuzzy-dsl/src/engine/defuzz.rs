@@ -8,7 +8,7 @@ use super::norms::{snorm, tnorm};
 use super::pl::{self, snorm_keeps_pl, Pt};
 use super::quadrature::{Generic, Gk15, Quad};
 use super::sweep::{self, Piece};
-use super::{closed_max, curved};
+use super::{closed_max, closed_sum, curved};
 use super::{piecewise_cog, sampled, weighted};
 use crate::model::{Activation, SNorm, TNorm};
 
@@ -35,6 +35,8 @@ pub(crate) struct Scratch {
     /// Activations and candidate points of the closed-form MAX centroid.
     pub closed: Vec<closed_max::Curve>,
     pub closed_pts: Vec<f64>,
+    /// Gaussian products of the closed-form ASUM centroid.
+    pub products: Vec<closed_sum::Product>,
 }
 
 impl Scratch {
@@ -54,8 +56,11 @@ impl Scratch {
             ts: Vec::with_capacity(N_ACT * terms + 2),
             curved: Vec::with_capacity(2 * brk),
             gk: Vec::with_capacity(2 * brk),
-            closed: Vec::with_capacity((N_ACT * terms).min(closed_max::MAX_CLOSED)),
-            closed_pts: Vec::with_capacity(closed_max::points_capacity(N_ACT * terms)),
+            closed: Vec::with_capacity(closed_max::MAX_CLOSED),
+            closed_pts: Vec::with_capacity(
+                closed_max::points_capacity(N_ACT * terms).max(2 * closed_max::MAX_CLOSED + 2),
+            ),
+            products: Vec::with_capacity(closed_sum::products_capacity(closed_sum::MAX_ASUM)),
         }
     }
 }
@@ -259,6 +264,15 @@ fn quadrature(
             );
         }
     } else {
+        if let (Some(family), IntegralKind::Cog) = (o.closed, kind) {
+            let (c, pts, prods) = (&mut s.closed, &mut s.closed_pts, &mut s.products);
+            let range = (o.lo, o.hi);
+            if let Some(r) =
+                closed_sum::centroid(family, o.agg, &o.terms, &o.acts, range, c, pts, prods)
+            {
+                return r;
+            }
+        }
         s.merged.clear();
         s.merged.extend_from_slice(&o.acts);
     }

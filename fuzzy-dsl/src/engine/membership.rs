@@ -775,17 +775,30 @@ pub(crate) fn gaussian_area_moment(
     }
     let k = std::f64::consts::SQRT_2 * s;
     let (za, zb) = ((a - m) / k, (b - m) / k);
-    // erf differences lose everything in a far tail: use erfc there.
-    let d = if za >= 0.0 {
-        libm::erfc(za) - libm::erfc(zb)
-    } else if zb <= 0.0 {
-        libm::erfc(-zb) - libm::erfc(-za)
-    } else {
-        libm::erf(zb) - libm::erf(za)
-    };
+    let (ea, eb) = ((-za * za).exp(), (-zb * zb).exp());
+    let d = erf_diff((erfc_abs(za, ea), za < 0.0), (erfc_abs(zb, eb), zb < 0.0));
     let area = h * s * (0.5 * std::f64::consts::PI).sqrt() * d;
-    let moment = m * area + h * s * s * ((-za * za).exp() - (-zb * zb).exp());
+    let moment = m * area + h * s * s * (ea - eb);
     Some((area, moment))
+}
+
+/// `erfc(|z|)`, given `e = exp(−z²)`: the scaled `erfcx(|z|)` (a Chebyshev
+/// table, no further exp) times `e`.
+pub(crate) fn erfc_abs(z: f64, e: f64) -> f64 {
+    use errorfunctions::RealErrorFunctions;
+    z.abs().erfcx() * e
+}
+
+/// `erf(z_b) − erf(z_a)` from `(erfc(|z|), z < 0)` at both ends: a
+/// difference of two small erfc values in the tails, so a far tail keeps
+/// its relative accuracy.
+pub(crate) fn erf_diff((ea, neg_a): (f64, bool), (eb, neg_b): (f64, bool)) -> f64 {
+    match (neg_a, neg_b) {
+        (false, false) => ea - eb,
+        (true, true) => eb - ea,
+        (true, false) => 2.0 - ea - eb,
+        (false, true) => ea + eb - 2.0,
+    }
 }
 
 /// Sugeno linear output: Σ cᵢ·inputᵢ plus the constant when there is one more

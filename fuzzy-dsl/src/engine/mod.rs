@@ -69,7 +69,9 @@
 //!   `engine::curved`). COG under MAX of only Gaussians, or only Cosines of
 //!   one width, with MIN or PROD activation has a closed form: every
 //!   crossing and every piece's integral is known exactly (module
-//!   `engine::closed_max`).
+//!   `engine::closed_max`); so has COG under SUM of either family, and
+//!   under ASUM of Gaussians, by inclusion–exclusion over products of
+//!   Gaussians (module `engine::closed_sum`).
 //! * **COGS, WeightedAverage, WeightedSum** are fuzzylite's weighted
 //!   defuzzifiers over every fired conclusion: Sugeno Constant/Linear/Function
 //!   terms, singletons, and Tsukamoto for monotonic terms (module `engine::weighted`).
@@ -80,6 +82,7 @@
 //!   which reproduces fuzzylite's outputs bit for bit.
 
 mod closed_max;
+mod closed_sum;
 mod compile;
 mod curved;
 mod defuzz;
