@@ -19,11 +19,11 @@
 //! middle names the highest (for Gaussians in the log domain, without an
 //! `exp`). Neighbouring intervals with the same highest piece merge, and each
 //! merged piece is integrated in closed form ([`gaussian_area_moment`],
-//! [`cosine_area_moment`]). There is no search and no quadrature: the result
+//! [`super::membership::cosine_area_moment`]). There is no search and no quadrature: the result
 //! is exact up to rounding.
 
 use super::compile::Act;
-use super::membership::{cosine_area_moment, gaussian_area_moment, Mf, Shape};
+use super::membership::{gaussian_area_moment, Mf, Shape};
 use crate::model::Activation;
 
 /// More activations than this take the general path (the candidate points
@@ -83,6 +83,9 @@ pub(crate) struct Curve {
     pub ln_level: f64,
     /// Where the curve is at or above `level` (empty when not clipped).
     pub clip: (f64, f64),
+    /// Cosines: `(sin, cos)` of `k·d` at the clip point `c + d`, known from
+    /// the level without trigonometry (`cos = 2·level/s − 1`).
+    clip_phase: (f64, f64),
 }
 
 impl Curve {
@@ -208,12 +211,20 @@ pub(crate) fn curves_of(
             level: f64::INFINITY,
             ln_level: f64::INFINITY,
             clip: (f64::INFINITY, f64::NEG_INFINITY),
+            clip_phase: (0.0, 1.0),
         };
         if clipped {
             let d = half_width_at(family, k, &curve, ln(a.w), a.w);
             curve.level = a.w;
             curve.ln_level = ln(a.w);
             curve.clip = (c - d, c + d);
+            if k != 0.0 {
+                // 1 − cos = 2(s − w)/s keeps its relative precision near
+                // the peak, so sin = √((1 − cos)(1 + cos)) does too.
+                let one_minus = 2.0 * (s - a.w) / s;
+                let cos = 1.0 - one_minus;
+                curve.clip_phase = ((one_minus * (2.0 - one_minus)).max(0.0).sqrt(), cos);
+            }
         }
         curves.push(curve);
     }
@@ -224,9 +235,45 @@ pub(crate) fn curves_of(
 pub(crate) fn curve_area_moment(family: Family, q: &Curve, a: f64, b: f64) -> (f64, f64) {
     match family {
         Family::Gaussian => gaussian_area_moment(q.s, q.c, q.spread, a, b),
-        Family::Cosine { .. } => cosine_area_moment(q.s, q.c, 2.0 * q.spread, a, b),
+        Family::Cosine { width } => return cosine_piece(std::f64::consts::TAU / width, q, a, b),
     }
     .unwrap_or((f64::NAN, f64::NAN))
+}
+
+/// [`super::membership::cosine_area_moment`] of a Cosine curve, without trigonometry at the
+/// ends that are its clip points or the ends of its support.
+fn cosine_piece(k: f64, q: &Curve, a: f64, b: f64) -> (f64, f64) {
+    let (lo, hi) = (q.c - q.spread, q.c + q.spread);
+    if b <= lo || a >= hi {
+        return (0.0, 0.0);
+    }
+    // Antiderivatives of ½(1 + cos ky) and y·½(1 + cos ky) (halved below),
+    // in y = x − c, with (sin, cos) of k·y.
+    let anti = |y: f64, (sn, cs): (f64, f64)| (y + sn / k, 0.5 * y * y + y * sn / k + cs / (k * k));
+    let at = |x: f64| {
+        let y = x - q.c;
+        if q.clipped() && x == q.clip.1 {
+            anti(y, q.clip_phase)
+        } else if q.clipped() && x == q.clip.0 {
+            anti(y, (-q.clip_phase.0, q.clip_phase.1))
+        } else {
+            anti(y, (k * y).sin_cos())
+        }
+    };
+    // At a support end k·y = ±π.
+    let (f1, g1) = if b >= hi {
+        anti(q.spread, (0.0, -1.0))
+    } else {
+        at(b)
+    };
+    let (f0, g0) = if a <= lo {
+        anti(-q.spread, (0.0, -1.0))
+    } else {
+        at(a)
+    };
+    let h = 0.5 * q.s;
+    let area = h * (f1 - f0);
+    (area, q.c * area + h * (g1 - g0))
 }
 
 /// Half the width of the set where `curve ≥ v` (`0 < v < s`), around its centre.
