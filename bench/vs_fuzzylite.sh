@@ -11,7 +11,8 @@
 # fcl runs exactly and at --resolution 100.
 # Environment: ROWS (random rows per file, default 1000), RUNS (fuzzylite passes
 # over the rows, default 20), FCL_SECONDS (seconds per fcl measurement, default 1),
-# SEED (default 42).
+# SEED (default 42), REPEATS (each measurement is taken this many times, in
+# turns, and its fastest kept; default 3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,6 +20,7 @@ ROWS=${ROWS:-1000}
 RUNS=${RUNS:-20}
 FCL_SECONDS=${FCL_SECONDS:-1}
 SEED=${SEED:-42}
+REPEATS=${REPEATS:-3}
 EXAMPLES=/usr/share/doc/fuzzylite/examples
 
 if ! command -v fuzzylite >/dev/null 2>&1; then
@@ -67,6 +69,11 @@ need_number() {
   fi
 }
 
+# The smaller of two numbers (the second when the first is empty).
+min_of() {
+  awk -v a="$1" -v b="$2" 'BEGIN { print (a == "" || b + 0 < a + 0) ? b : a }'
+}
+
 ratios=()
 printf '%-28s %6s %6s %12s %12s %12s %10s %10s\n' file inputs rules \
   'fuzzylite ns' 'fcl@100 ns' 'fcl exact ns' 'x (@100)' 'x (exact)'
@@ -83,12 +90,20 @@ for f in "${files[@]}"; do
   awk -v rows="$ROWS" -v seed="$SEED" -f bench/random_rows.awk "$fll" > "$inputs"
   n_inputs=$(grep -c '^InputVariable:' "$fll")
   n_rules=$(grep -c '^  rule:' "$fll")
-  fl=$(fuzzylite_ns "$fll" "$inputs")
-  r100=$(fcl_ns "$f" --input "$inputs" --resolution 100)
-  exact=$(fcl_ns "$f" --input "$inputs")
-  need_number "fuzzylite benchmark on $f" "$fl"
-  need_number "fcl bench --resolution 100 on $f" "$r100"
-  need_number "fcl bench on $f" "$exact"
+  # The three measurements take turns, REPEATS times, and each keeps its
+  # fastest: on a shared machine the noise only ever adds time.
+  fl="" r100="" exact=""
+  for _ in $(seq "$REPEATS"); do
+    a=$(fuzzylite_ns "$fll" "$inputs")
+    b=$(fcl_ns "$f" --input "$inputs" --resolution 100)
+    c=$(fcl_ns "$f" --input "$inputs")
+    need_number "fuzzylite benchmark on $f" "$a"
+    need_number "fcl bench --resolution 100 on $f" "$b"
+    need_number "fcl bench on $f" "$c"
+    fl=$(min_of "$fl" "$a")
+    r100=$(min_of "$r100" "$b")
+    exact=$(min_of "$exact" "$c")
+  done
   ratios+=("$fl $r100 $exact")
   awk -v n="$name" -v ni="$n_inputs" -v nr="$n_rules" -v fl="$fl" -v a="$r100" -v b="$exact" \
     'BEGIN { printf "%-28s %6d %6d %12.1f %12.1f %12.1f %10.1f %10.1f\n", n, ni, nr, fl, a, b, fl / a, fl / b }'
@@ -97,4 +112,5 @@ printf '%s\n' "${ratios[@]}" | awk '
   { a += log($1 / $2); b += log($1 / $3); n++ }
   END { printf "%-28s %6s %6s %12s %12s %12s %10.1f %10.1f\n", "geometric mean", "", "", "", "", "", exp(a / n), exp(b / n) }'
 echo "x = fuzzylite ns per evaluation / fcl ns per evaluation (higher is faster);"
-echo "$ROWS random rows per file, fuzzylite: $RUNS passes, fcl: ${FCL_SECONDS}s per measurement."
+echo "$ROWS random rows per file, fuzzylite: $RUNS passes, fcl: ${FCL_SECONDS}s per measurement;"
+echo "each the fastest of $REPEATS measurements taken in turns."

@@ -311,7 +311,12 @@ fn candidates(family: Family, k: f64, curves: &[Curve], (lo, hi): (f64, f64), pt
             // Curve i meets the flat top of j (inside that top, where
             // curve i is not itself flat).
             if q.clipped() && q.level < p.s.min(p.level) {
-                let d = half_width_at(family, k, p, q.ln_level, q.level);
+                // A Cosine of q's scale meets q's level where q does.
+                let d = if k != 0.0 && p.s == q.s {
+                    0.5 * (q.clip.1 - q.clip.0)
+                } else {
+                    half_width_at(family, k, p, q.ln_level, q.level)
+                };
                 for x in [p.c - d, p.c + d] {
                     if x >= q.clip.0 && x <= q.clip.1 {
                         push(x);
