@@ -39,29 +39,21 @@ struct PieceFn<'a> {
     constant: f64,
     varying: [u16; MAX_VARYING],
     n: usize,
+    /// The distinct curved terms of the varying activations, and for each
+    /// varying activation the slot of its term there (`u16::MAX`: PL knots).
+    terms: [u32; MAX_VARYING],
+    n_terms: usize,
+    slot: [u16; MAX_VARYING],
 }
 
 impl<'a> PieceFn<'a> {
-    fn value_of(&self, i: usize, x: f64) -> f64 {
-        let a = &self.acts[i];
-        let (b, e) = self.spans[i];
-        if e > b {
-            knots_right(&self.arena[b..e], x)
-        } else {
-            tnorm(
-                act_tnorm(a.act),
-                self.o.terms[a.term as usize].eval(x, 0.0, self.vars),
-                a.w,
-            )
-        }
-    }
-
     /// Sorts the activations of `[a, b]` into constant and varying.
     fn on(&mut self, a: f64, b: f64) {
         let mid = 0.5 * (a + b);
         let agg = self.o.agg;
         self.constant = 0.0;
         self.n = 0;
+        self.n_terms = 0;
         for (i, act) in self.acts.iter().enumerate() {
             let (sb, se) = self.spans[i];
             let term = &self.o.terms[act.term as usize];
@@ -83,15 +75,41 @@ impl<'a> PieceFn<'a> {
                 }
             }
             self.varying[self.n] = i as u16;
+            self.slot[self.n] = if se > sb {
+                u16::MAX
+            } else {
+                let t = act.term;
+                match self.terms[..self.n_terms].iter().position(|&u| u == t) {
+                    Some(k) => k as u16,
+                    None => {
+                        self.terms[self.n_terms] = t;
+                        self.n_terms += 1;
+                        (self.n_terms - 1) as u16
+                    }
+                }
+            };
             self.n += 1;
         }
     }
 
+    /// The aggregate at `x`: each curved term evaluated once, however many
+    /// activations share it.
     fn eval(&self, x: f64) -> f64 {
+        let mut mu_of = [0.0f64; MAX_VARYING];
+        for (m, &t) in mu_of.iter_mut().zip(&self.terms[..self.n_terms]) {
+            *m = self.o.terms[t as usize].eval(x, 0.0, self.vars);
+        }
         let agg = self.o.agg;
         let mut mu = self.constant;
-        for &i in &self.varying[..self.n] {
-            mu = snorm(agg, mu, self.value_of(i as usize, x));
+        for (&i, &slot) in self.varying[..self.n].iter().zip(&self.slot[..self.n]) {
+            let a = &self.acts[i as usize];
+            let v = if slot == u16::MAX {
+                let (b, e) = self.spans[i as usize];
+                knots_right(&self.arena[b..e], x)
+            } else {
+                tnorm(act_tnorm(a.act), mu_of[slot as usize], a.w)
+            };
+            mu = snorm(agg, mu, v);
         }
         mu
     }
@@ -126,6 +144,9 @@ pub(crate) fn centroid(
         constant: 0.0,
         varying: [0; MAX_VARYING],
         n: 0,
+        terms: [0; MAX_VARYING],
+        n_terms: 0,
+        slot: [0; MAX_VARYING],
     };
     // Pass 1: a Gauss–Kronrod estimate of every piece.
     est.clear();
