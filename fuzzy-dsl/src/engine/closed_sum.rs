@@ -215,3 +215,133 @@ fn probabilistic_sum(
     }
     (area, moment)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::closed_max;
+    use super::super::membership::{Shape, Vars};
+    use super::*;
+    use crate::model::Activation;
+
+    /// A small deterministic generator (xorshift64) for the random cases.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The COG of the aggregate by a midpoint sum of `n` samples.
+    fn midpoint_cog(f: &dyn Fn(f64) -> f64, (lo, hi): (f64, f64), n: usize) -> f64 {
+        let dx = (hi - lo) / n as f64;
+        let (mut a, mut m) = (0.0, 0.0);
+        for i in 0..n {
+            let x = lo + (i as f64 + 0.5) * dx;
+            let y = f(x);
+            a += y;
+            m += x * y;
+        }
+        m / a
+    }
+
+    /// Both closed forms against a fine midpoint sum, on what the property
+    /// tests do not generate: term heights below and above 1, MIN and PROD
+    /// activations mixed, the same term activated twice, and a range far
+    /// from the origin.
+    #[test]
+    fn closed_forms_match_a_fine_midpoint_sum() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let vars = Vars {
+            inputs: &[],
+            outputs: &[],
+        };
+        let (mut curves, mut pts, mut prods) = (Vec::new(), Vec::new(), Vec::new());
+        let mut checked = 0;
+        // Fewer cases in unoptimised builds, where the sums are slow.
+        let cases = if cfg!(debug_assertions) { 16 } else { 48 };
+        for case in 0..cases {
+            let gaussian = case % 2 == 0;
+            let offset = if case % 4 < 2 { 0.0 } else { 1000.0 };
+            let range = (offset, offset + 10.0);
+            let width = 0.5 + 7.5 * rng.next();
+            let n = 1 + (rng.next() * 4.0) as usize;
+            let terms: Vec<Mf> = (0..n)
+                .map(|_| Mf {
+                    shape: if gaussian {
+                        Shape::Gaussian {
+                            mean: offset - 1.0 + 12.0 * rng.next(),
+                            sigma: 0.1 + 3.0 * rng.next(),
+                        }
+                    } else {
+                        Shape::Cosine {
+                            center: offset - 1.0 + 12.0 * rng.next(),
+                            width,
+                        }
+                    },
+                    height: 0.3 + 0.9 * rng.next(),
+                })
+                .collect();
+            let acts: Vec<Act> = (0..=n)
+                .map(|i| Act {
+                    term: (i % n) as u32,
+                    w: 0.05 + 0.95 * rng.next(),
+                    act: if rng.next() < 0.5 {
+                        Activation::Min
+                    } else {
+                        Activation::Prod
+                    },
+                })
+                .collect();
+            let family = Family::of(&terms).expect("one family");
+            for agg in [SNorm::Max, SNorm::ProbabilisticSum, SNorm::UnboundedSum] {
+                let got = if agg == SNorm::Max {
+                    closed_max::centroid(family, &terms, &acts, range, &mut curves, &mut pts)
+                } else {
+                    centroid(
+                        family,
+                        agg,
+                        &terms,
+                        &acts,
+                        range,
+                        &mut curves,
+                        &mut pts,
+                        &mut prods,
+                    )
+                };
+                let Some(got) = got else {
+                    assert!(agg == SNorm::ProbabilisticSum && !gaussian);
+                    continue;
+                };
+                let f = |x: f64| {
+                    acts.iter().fold(0.0f64, |m, a| {
+                        let mu = terms[a.term as usize].eval(x, 0.0, vars);
+                        let v = match a.act {
+                            Activation::Min => mu.min(a.w),
+                            _ => mu * a.w,
+                        };
+                        match agg {
+                            SNorm::Max => m.max(v),
+                            SNorm::ProbabilisticSum => m + v - m * v,
+                            _ => m + v,
+                        }
+                    })
+                };
+                let want = midpoint_cog(&f, range, 400_000);
+                if want.is_nan() {
+                    assert!(got.is_nan(), "case {case} {agg:?}: want NaN, got {got}");
+                    continue;
+                }
+                assert!(
+                    (got - want).abs() <= 2e-8 * 10.0,
+                    "case {case} {agg:?}: closed form {got} vs midpoint {want}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked >= 2 * cases, "only {checked} cases had an area");
+    }
+}
