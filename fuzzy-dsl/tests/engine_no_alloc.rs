@@ -57,6 +57,9 @@ fn system(accu: &str, act: &str, method: &str, shape: &str) -> String {
         "pl" => {
             "TERM lo := (0, 1) (4, 1) (6, 0); TERM mid := TRIAN 2 5 8; TERM hi := TRAPE 5 7 9 10;"
         }
+        // One family: the closed forms (Gaussians; Cosines of one width).
+        "gauss" => "TERM lo := GAUSS 2 1.5; TERM mid := GAUSS 5 0.8; TERM hi := GAUSS 8 2;",
+        "cosine" => "TERM lo := COSINE 2 2; TERM mid := COSINE 2 5; TERM hi := COSINE 2 8;",
         _ => "TERM lo := GAUSS 2 1.5; TERM mid := GBELL 2 3 5; TERM hi := SIGM 3 7;",
     };
     format!(
@@ -84,8 +87,8 @@ fn check(name: &str, engine: &mut Engine, rows: usize) {
     let mut rng = Lcg(7);
     let mut inputs = vec![0.0; n_in];
     let mut outputs = vec![0.0; n_out];
-    // Warm up once (nothing is lazily allocated, but be fair).
-    engine.evaluate(&inputs, &mut outputs);
+    // No warm-up: the scratch is sized when the engine is built, so even
+    // the first evaluation must not allocate.
     let before = allocations();
     for _ in 0..rows {
         for x in inputs.iter_mut() {
@@ -126,7 +129,7 @@ fn evaluate_does_not_allocate() {
     ] {
         for act in ["MIN", "PROD"] {
             for method in ["COG", "COA", "LM", "RM", "MM"] {
-                for shape in ["pl", "curved"] {
+                for shape in ["pl", "curved", "gauss", "cosine"] {
                     let src = system(accu, act, method, shape);
                     let mut e = Engine::from_fcl(&src)
                         .unwrap_or_else(|d| panic!("{accu}/{act}/{method}/{shape}: {d:?}"));
