@@ -234,10 +234,11 @@ pub(crate) fn curves_of(
 /// `(∫, ∫x·)` of the curve (not clipped) over `[a, b]`.
 pub(crate) fn curve_area_moment(family: Family, q: &Curve, a: f64, b: f64) -> (f64, f64) {
     match family {
-        Family::Gaussian => gaussian_area_moment(q.s, q.c, q.spread, a, b),
-        Family::Cosine { width } => return cosine_piece(std::f64::consts::TAU / width, q, a, b),
+        Family::Gaussian => {
+            gaussian_area_moment(q.s, q.c, q.spread, a, b).unwrap_or((f64::NAN, f64::NAN))
+        }
+        Family::Cosine { .. } => cosine_piece(wavenumber(family), q, a, b),
     }
-    .unwrap_or((f64::NAN, f64::NAN))
 }
 
 /// [`super::membership::cosine_area_moment`] of a Cosine curve, without trigonometry at the

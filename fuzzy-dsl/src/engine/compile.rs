@@ -86,8 +86,9 @@ pub(crate) struct OutVar {
     /// ([`super::monotone`]); `None` when some term has none (or the range
     /// is not finite), and for all-PL outputs, which never need them.
     pub mono: Option<Vec<super::monotone::Monotone>>,
-    /// Some when every term is a Gaussian, or a Cosine of one width: then a
-    /// MAX centroid has a closed form ([`super::closed_max`]).
+    /// Some when every term is a Gaussian, or a Cosine of one width: then the
+    /// centroid has a closed form under MAX ([`super::closed_max`]), SUM and,
+    /// for Gaussians, ASUM ([`super::closed_sum`]).
     pub closed: Option<super::closed_max::Family>,
     /// Fired conclusions of the current evaluation (capacity reserved).
     pub acts: Vec<Act>,
