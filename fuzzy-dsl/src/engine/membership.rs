@@ -2,7 +2,7 @@
 //!
 //! [`Mf::eval`] reproduces fuzzylite 6's `Term::membership` formula by formula
 //! (same operation order, same `1e-6` tolerant comparisons when `tol` is
-//! [`MACHEPS`](super::norms::MACHEPS)), so that fuzzification and the
+//! [`MACHEPS`]), so that fuzzification and the
 //! `resolution` mode match fuzzylite bit for bit. With `tol = 0` the comparisons
 //! are exact, which is what the exact defuzzifiers integrate.
 //!
