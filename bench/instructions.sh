@@ -31,7 +31,7 @@ fi
 if [ $# -gt 0 ]; then
   files=("$@")
 else
-  files=(bench/robot5.fcl)
+  files=(bench/robot5.fcl bench/mixed.fcl)
   while IFS= read -r f; do files+=("$f"); done < <(find "$EXAMPLES/mamdani" -name '*.fcl' | sort)
 fi
 work=$(mktemp -d)

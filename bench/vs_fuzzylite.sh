@@ -5,8 +5,9 @@
 #
 #   bench/vs_fuzzylite.sh [FILE.fcl ...]
 #
-# Without arguments: bench/robot5.fcl (5 inputs, 2 outputs, 14 rules) and the
-# Mamdani examples of the Debian package (/usr/share/doc/fuzzylite/examples/mamdani).
+# Without arguments: bench/robot5.fcl (5 inputs, 2 outputs, 14 rules),
+# bench/mixed.fcl (trapezoids and a Gaussian on the output) and the Mamdani
+# examples of the Debian package (/usr/share/doc/fuzzylite/examples/mamdani).
 # fuzzylite runs at its default resolution 100 (FCL cannot set another one);
 # fcl runs exactly and at --resolution 100.
 # Environment: ROWS (random rows per file, default 1000), RUNS (fuzzylite passes
@@ -31,7 +32,7 @@ fi
 if [ $# -gt 0 ]; then
   files=("$@")
 else
-  files=(bench/robot5.fcl)
+  files=(bench/robot5.fcl bench/mixed.fcl)
   while IFS= read -r f; do files+=("$f"); done < <(find "$EXAMPLES/mamdani" -name '*.fcl' | sort)
 fi
 

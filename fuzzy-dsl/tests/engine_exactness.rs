@@ -202,6 +202,20 @@ fn closed_family_system() -> impl Strategy<Value = System> {
     max_cog_system(closed_family_terms())
 }
 
+/// Random systems that mix terms of one closed family with PL terms under
+/// MAX and COG: the closed-form path, with root searches where a PL segment
+/// meets a curve.
+fn mixed_family_system() -> impl Strategy<Value = System> {
+    let terms = (closed_family_terms(), prop::collection::vec(shape(), 1..4)).prop_map(
+        |(mut curved, pl)| {
+            curved.truncate(3);
+            curved.extend(pl);
+            curved
+        },
+    );
+    max_cog_system(terms)
+}
+
 /// Rules, activation (MIN or PROD) and inputs for the given output terms,
 /// under MAX accumulation and COG.
 fn max_cog_system(terms: impl Strategy<Value = Vec<Shape>>) -> impl Strategy<Value = System> {
@@ -666,6 +680,13 @@ proptest! {
     /// closed-form centroid within 1e-8 of the range.
     #[test]
     fn closed_form_max_cog_matches_brute_force(s in closed_family_system()) {
+        check_curved_cog(&s)?;
+    }
+
+    /// One closed family mixed with PL terms under MAX: within 1e-8 of the
+    /// range (2e-5 where a rectangle or a point list jumps).
+    #[test]
+    fn closed_form_max_cog_with_pl_terms_matches_brute_force(s in mixed_family_system()) {
         check_curved_cog(&s)?;
     }
 }

@@ -60,6 +60,8 @@ fn system(accu: &str, act: &str, method: &str, shape: &str) -> String {
         // One family: the closed forms (Gaussians; Cosines of one width).
         "gauss" => "TERM lo := GAUSS 2 1.5; TERM mid := GAUSS 5 0.8; TERM hi := GAUSS 8 2;",
         "cosine" => "TERM lo := COSINE 2 2; TERM mid := COSINE 2 5; TERM hi := COSINE 2 8;",
+        // One family with PL terms: the closed form with root searches.
+        "mixed" => "TERM lo := TRAPE 0 0 2 4; TERM mid := GAUSS 5 0.8; TERM hi := TRAPE 6 8 10 10;",
         _ => "TERM lo := GAUSS 2 1.5; TERM mid := GBELL 2 3 5; TERM hi := SIGM 3 7;",
     };
     format!(
@@ -129,7 +131,7 @@ fn evaluate_does_not_allocate() {
     ] {
         for act in ["MIN", "PROD"] {
             for method in ["COG", "COA", "LM", "RM", "MM"] {
-                for shape in ["pl", "curved", "gauss", "cosine"] {
+                for shape in ["pl", "curved", "gauss", "cosine", "mixed"] {
                     let src = system(accu, act, method, shape);
                     let mut e = Engine::from_fcl(&src)
                         .unwrap_or_else(|d| panic!("{accu}/{act}/{method}/{shape}: {d:?}"));

@@ -1,7 +1,8 @@
 //! COG of a MAX aggregate of Gaussian terms, or of Cosine terms of one
-//! width, under MIN (clip) or PROD (scale) activation, in closed form.
+//! width, possibly with piecewise-linear terms beside them, under MIN (clip)
+//! or PROD (scale) activation.
 //!
-//! For these two families every crossing is known in closed form:
+//! For the two families every crossing is known in closed form:
 //!
 //! * a curve `S·g(x)` and a clipping level `v`: `c ± σ·√(2·ln(S/v))` for a
 //!   Gaussian, `c ± acos(2v/S − 1)/k` for a Cosine of wavenumber `k = 2π/W`;
@@ -12,18 +13,26 @@
 //!   `√S₁·cos(u) = √S₂·cos(u − δ)` (`u = k(x − c₁)/2`, `δ = k(c₂ − c₁)/2`),
 //!   that is `R·cos(u − φ) = 0`.
 //!
+//! PL activations add their knots, the crossings of their segments with
+//! each other and with flat tops (closed form), and those with the curves,
+//! which [`super::line_curve`] solves where the curve's convexity is fixed
+//! (at most two roots there, found by a safeguarded search).
+//!
 //! The aggregate is made of pieces: each activation's curve where it is not
-//! clipped, its flat top where it is, and zero outside every Cosine's
-//! support. Between two consecutive points where two pieces cross or one
-//! ends, the order of the pieces cannot change, so one evaluation in the
-//! middle names the highest (for Gaussians in the log domain, without an
-//! `exp`). Neighbouring intervals with the same highest piece merge, and each
-//! merged piece is integrated in closed form ([`gaussian_area_moment`],
-//! [`super::membership::cosine_area_moment`]). There is no search and no quadrature: the result
-//! is exact up to rounding.
+//! clipped, its flat top where it is, the PL segments, and zero outside every
+//! Cosine's support. Between two consecutive points where two pieces cross
+//! or one ends, the order of the pieces cannot change, so one evaluation in
+//! the middle names the highest (for Gaussians alone in the log domain,
+//! without an `exp`). Neighbouring intervals with the same highest piece
+//! merge, and each merged piece is integrated in closed form
+//! ([`gaussian_area_moment`], [`super::membership::cosine_area_moment`],
+//! trapezoids for the segments). There is no quadrature: the result is exact
+//! up to rounding and the root searches' 1e-13 of the range.
 
 use super::compile::Act;
-use super::membership::{gaussian_area_moment, Mf, Shape};
+use super::line_curve;
+use super::membership::{gaussian_area_moment, knots_right, Mf, Shape};
+use super::pl::{self, Pt};
 use crate::model::Activation;
 
 /// More activations than this take the general path (the candidate points
@@ -40,10 +49,17 @@ pub(crate) enum Family {
 }
 
 impl Family {
-    /// The family of `terms`, if they all belong to one (with positive,
-    /// finite heights and parameters).
-    pub(crate) fn of(terms: &[Mf]) -> Option<Family> {
-        let first = terms.first()?;
+    /// The family of the curved `terms`, if they all belong to one (with
+    /// positive, finite heights and parameters); the others must be
+    /// piecewise linear (non-empty knots in `pl`). `None` without a curved
+    /// term.
+    pub(crate) fn of(terms: &[Mf], pl: &[Vec<Pt>]) -> Option<Family> {
+        let mut curved = terms
+            .iter()
+            .zip(pl)
+            .filter(|(_, k)| k.is_empty())
+            .map(|(t, _)| t);
+        let first = curved.next()?;
         let family = match first.shape {
             Shape::Gaussian { .. } => Family::Gaussian,
             Shape::Cosine { width, .. } => Family::Cosine { width },
@@ -63,7 +79,7 @@ impl Family {
                     _ => false,
                 }
         };
-        terms.iter().all(fits).then_some(family)
+        (fits(first) && curved.all(fits)).then_some(family)
     }
 }
 
@@ -111,21 +127,68 @@ enum Top {
     Zero,
     Curve(usize),
     Flat(usize),
+    /// A piecewise-linear activation (its index among the polylines).
+    Pl(usize),
 }
 
-/// The closed-form COG of `MAX_i ACT_i(μ_i, w_i)` over `[lo, hi]`; `None`
-/// when an activation is neither MIN nor PROD, or there are more than
-/// [`MAX_CLOSED`]. `curves` and `pts` are scratch.
+/// Scratch of [`centroid`].
+pub(crate) struct Buffers<'s> {
+    pub curves: &'s mut Vec<Curve>,
+    pub pts: &'s mut Vec<f64>,
+    /// The activated PL terms: spans of `arena`, and one term's points.
+    pub spans: &'s mut Vec<(usize, usize)>,
+    pub arena: &'s mut Vec<Pt>,
+    pub tmp: &'s mut Vec<Pt>,
+}
+
+/// The COG of `MAX_i ACT_i(μ_i, w_i)` over `[lo, hi]` for the curved
+/// activations of one [`Family`] and any PL ones (`pl[t]` non-empty);
+/// `None` when an activation is neither MIN nor PROD, there are more than
+/// [`MAX_CLOSED`], or the candidate points outgrow their buffer.
 pub(crate) fn centroid(
     family: Family,
-    terms: &[Mf],
+    (terms, pl): (&[Mf], &[Vec<Pt>]),
     acts: &[Act],
     (lo, hi): (f64, f64),
-    curves: &mut Vec<Curve>,
-    pts: &mut Vec<f64>,
+    buf: Buffers<'_>,
 ) -> Option<f64> {
-    let k = curves_of(family, terms, acts, curves)?;
+    let Buffers {
+        curves,
+        pts,
+        spans,
+        arena,
+        tmp,
+    } = buf;
+    if acts.len() > MAX_CLOSED
+        || acts
+            .iter()
+            .any(|a| !matches!(a.act, Activation::Min | Activation::Prod))
+    {
+        return None;
+    }
+    let k = wavenumber(family);
+    curves.clear();
+    spans.clear();
+    arena.clear();
+    for a in acts {
+        let knots = &pl[a.term as usize];
+        if knots.is_empty() {
+            curves.push(curve_of(family, k, &terms[a.term as usize], a)?);
+        } else {
+            pl::activate(knots, a.w, a.act, tmp);
+            if arena.len() + tmp.len() > arena.capacity() {
+                return None;
+            }
+            let start = arena.len();
+            arena.extend_from_slice(tmp);
+            spans.push((start, arena.len()));
+        }
+    }
+    let polys = Polys { spans, arena };
     candidates(family, k, curves, (lo, hi), pts);
+    if !polys.spans.is_empty() && !pl_candidates(family, k, curves, &polys, (lo, hi), pts) {
+        return None;
+    }
     let (mut area, mut moment) = (0.0, 0.0);
     let mut add = |top: Top, a: f64, b: f64| {
         let (da, dm) = match top {
@@ -135,6 +198,7 @@ pub(crate) fn centroid(
                 (v * (b - a), v * 0.5 * (b - a) * (a + b))
             }
             Top::Curve(i) => curve_area_moment(family, &curves[i], a, b),
+            Top::Pl(i) => poly_area_moment(polys.get(i), a, b),
         };
         area += da;
         moment += dm;
@@ -145,7 +209,7 @@ pub(crate) fn centroid(
         if b <= a {
             continue;
         }
-        let top = top_at(family, k, curves, 0.5 * (a + b));
+        let top = top_at(family, k, curves, &polys, 0.5 * (a + b));
         match run {
             Some((t, _)) if t == top => {}
             Some((t, start)) => {
@@ -161,6 +225,51 @@ pub(crate) fn centroid(
     Some(moment / area)
 }
 
+/// The activated PL terms.
+struct Polys<'a> {
+    spans: &'a [(usize, usize)],
+    arena: &'a [Pt],
+}
+
+impl Polys<'_> {
+    fn get(&self, i: usize) -> &[Pt] {
+        let (b, e) = self.spans[i];
+        &self.arena[b..e]
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &[Pt]> {
+        (0..self.spans.len()).map(|i| self.get(i))
+    }
+}
+
+/// `(∫, ∫x·)` over `[a, b]` of the polyline `p` (flat beyond its ends).
+fn poly_area_moment(p: &[Pt], a: f64, b: f64) -> (f64, f64) {
+    let (mut area, mut moment) = (0.0, 0.0);
+    let mut piece = |(u, yu): Pt, (v, yv): Pt| {
+        area += 0.5 * (v - u) * (yu + yv);
+        moment += (v - u) * (u * (2.0 * yu + yv) + v * (yu + 2.0 * yv)) / 6.0;
+    };
+    let (first, last) = (p[0], p[p.len() - 1]);
+    if a < first.0 {
+        let v = b.min(first.0);
+        piece((a, first.1), (v, first.1));
+    }
+    if b > last.0 {
+        let u = a.max(last.0);
+        piece((u, last.1), (b, last.1));
+    }
+    for w in p.windows(2) {
+        let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+        let (u, v) = (x0.max(a), x1.min(b));
+        if x1 <= x0 || v <= u {
+            continue;
+        }
+        let at = |x: f64| y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+        piece((u, at(u)), (v, at(v)));
+    }
+    (area, moment)
+}
+
 /// The wavenumber `2π/W` of a Cosine family (0 for Gaussians).
 pub(crate) fn wavenumber(family: Family) -> f64 {
     match family {
@@ -171,7 +280,7 @@ pub(crate) fn wavenumber(family: Family) -> f64 {
 
 /// Fills `curves` with one [`Curve`] per activation and returns the
 /// family's [`wavenumber`]; `None` when an activation is neither MIN nor
-/// PROD, or there are more than [`MAX_CLOSED`].
+/// PROD, a term is not of the family, or there are more than [`MAX_CLOSED`].
 pub(crate) fn curves_of(
     family: Family,
     terms: &[Mf],
@@ -188,47 +297,51 @@ pub(crate) fn curves_of(
     let k = wavenumber(family);
     curves.clear();
     for a in acts {
-        let t = &terms[a.term as usize];
-        let (c, spread) = match t.shape {
-            Shape::Gaussian { mean, sigma } => (mean, sigma.abs()),
-            Shape::Cosine { center, width } => (center, 0.5 * width),
-            _ => return None,
-        };
-        let h = t.height;
-        let clipped = a.act == Activation::Min && a.w < h;
-        let s = if a.act == Activation::Prod {
-            h * a.w
-        } else {
-            h
-        };
-        // Only the Gaussians compare in the log domain.
-        let ln = |v: f64| if k == 0.0 { v.ln() } else { v };
-        let mut curve = Curve {
-            c,
-            spread,
-            s,
-            ln_s: ln(s),
-            level: f64::INFINITY,
-            ln_level: f64::INFINITY,
-            clip: (f64::INFINITY, f64::NEG_INFINITY),
-            clip_phase: (0.0, 1.0),
-        };
-        if clipped {
-            let d = half_width_at(family, k, &curve, ln(a.w), a.w);
-            curve.level = a.w;
-            curve.ln_level = ln(a.w);
-            curve.clip = (c - d, c + d);
-            if k != 0.0 {
-                // 1 − cos = 2(s − w)/s keeps its relative precision near
-                // the peak, so sin = √((1 − cos)(1 + cos)) does too.
-                let one_minus = 2.0 * (s - a.w) / s;
-                let cos = 1.0 - one_minus;
-                curve.clip_phase = ((one_minus * (2.0 - one_minus)).max(0.0).sqrt(), cos);
-            }
-        }
-        curves.push(curve);
+        curves.push(curve_of(family, k, &terms[a.term as usize], a)?);
     }
     Some(k)
+}
+
+/// The [`Curve`] of activation `a` (MIN or PROD) of the term `t`.
+fn curve_of(family: Family, k: f64, t: &Mf, a: &Act) -> Option<Curve> {
+    let (c, spread) = match t.shape {
+        Shape::Gaussian { mean, sigma } => (mean, sigma.abs()),
+        Shape::Cosine { center, width } => (center, 0.5 * width),
+        _ => return None,
+    };
+    let h = t.height;
+    let clipped = a.act == Activation::Min && a.w < h;
+    let s = if a.act == Activation::Prod {
+        h * a.w
+    } else {
+        h
+    };
+    // Only the Gaussians compare in the log domain.
+    let ln = |v: f64| if k == 0.0 { v.ln() } else { v };
+    let mut curve = Curve {
+        c,
+        spread,
+        s,
+        ln_s: ln(s),
+        level: f64::INFINITY,
+        ln_level: f64::INFINITY,
+        clip: (f64::INFINITY, f64::NEG_INFINITY),
+        clip_phase: (0.0, 1.0),
+    };
+    if clipped {
+        let d = half_width_at(family, k, &curve, ln(a.w), a.w);
+        curve.level = a.w;
+        curve.ln_level = ln(a.w);
+        curve.clip = (c - d, c + d);
+        if k != 0.0 {
+            // 1 − cos = 2(s − w)/s keeps its relative precision near
+            // the peak, so sin = √((1 − cos)(1 + cos)) does too.
+            let one_minus = 2.0 * (s - a.w) / s;
+            let cos = 1.0 - one_minus;
+            curve.clip_phase = ((one_minus * (2.0 - one_minus)).max(0.0).sqrt(), cos);
+        }
+    }
+    Some(curve)
 }
 
 /// `(∫, ∫x·)` of the curve (not clipped) over `[a, b]`.
@@ -343,6 +456,93 @@ fn candidates(family: Family, k: f64, curves: &[Curve], (lo, hi): (f64, f64), pt
     pts.dedup();
 }
 
+/// Adds to the sorted `pts` the knots of the PL activations and every point
+/// where one of their segments meets another one, a curve or a curve's flat
+/// top; `false` when `pts` would outgrow its capacity.
+fn pl_candidates(
+    family: Family,
+    k: f64,
+    curves: &[Curve],
+    polys: &Polys<'_>,
+    (lo, hi): (f64, f64),
+    pts: &mut Vec<f64>,
+) -> bool {
+    let xtol = 1e-13 * (hi - lo);
+    let mut full = false;
+    let mut push = |x: f64| {
+        if x > lo && x < hi {
+            if pts.len() == pts.capacity() {
+                full = true;
+            } else {
+                pts.push(x);
+            }
+        }
+    };
+    for (i, p) in polys.iter().enumerate() {
+        for &(x, _) in p {
+            push(x);
+        }
+        for seg in p.windows(2) {
+            let ((x0, y0), (x1, y1)) = (seg[0], seg[1]);
+            let (u, v) = (x0.max(lo), x1.min(hi));
+            if v <= u {
+                continue;
+            }
+            let line = |x: f64| y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+            // Against another polyline's segments that overlap this one.
+            for q in polys.iter().skip(i + 1) {
+                for other in q.windows(2) {
+                    let ((a0, b0), (a1, b1)) = (other[0], other[1]);
+                    let (s, t) = (u.max(a0), v.min(a1));
+                    if a1 <= a0 || t <= s {
+                        continue;
+                    }
+                    let at = |x: f64| b0 + (b1 - b0) * (x - a0) / (a1 - a0);
+                    let (ds, dt) = (line(s) - at(s), line(t) - at(t));
+                    if ds * dt < 0.0 {
+                        push(s + ds / (ds - dt) * (t - s));
+                    }
+                }
+            }
+            for q in curves {
+                // Against the flat top.
+                if q.clipped() && y1 != y0 {
+                    let x = x0 + (q.level - y0) / (y1 - y0) * (x1 - x0);
+                    if x >= u && x <= v && x >= q.clip.0 && x <= q.clip.1 {
+                        push(x);
+                    }
+                }
+                // Against the curve, where it is not flat.
+                let mut off_top = |x: f64| {
+                    if !q.in_top(x) {
+                        push(x);
+                    }
+                };
+                if y1 == y0 {
+                    // A level: the closed form.
+                    if y0 > 0.0 && y0 < q.s {
+                        let d = half_width_at(family, k, q, y0.ln(), y0);
+                        for x in [q.c - d, q.c + d] {
+                            if x >= u && x <= v {
+                                off_top(x);
+                            }
+                        }
+                    }
+                } else {
+                    let ends = ((u, line(u)), (v, line(v)));
+                    line_curve::crossings(family, k, q, ends, xtol, &mut off_top);
+                }
+            }
+        }
+    }
+    if full {
+        return false;
+    }
+    pts.sort_unstable_by(f64::total_cmp);
+    pts.dedup();
+    true
+}
+
 /// Where `p.s·exp(−(x−p.c)²/2σp²) = q.s·exp(−(x−q.c)²/2σq²)`.
 fn gaussian_crossings(p: &Curve, q: &Curve, out: &mut dyn FnMut(f64)) {
     // y = x − p.c: ln sp − ap·y² = ln sq − aq·(y − d)².
@@ -398,10 +598,11 @@ fn cosine_crossing(k: f64, p: &Curve, q: &Curve, out: &mut dyn FnMut(f64)) {
 }
 
 /// The highest piece at `x` (the first on ties).
-fn top_at(family: Family, k: f64, curves: &[Curve], x: f64) -> Top {
+fn top_at(family: Family, k: f64, curves: &[Curve], polys: &Polys<'_>, x: f64) -> Top {
     let mut best = Top::Zero;
-    match family {
-        Family::Gaussian => {
+    if polys.spans.is_empty() {
+        if let Family::Gaussian = family {
+            // Compare logarithms: no exp.
             let mut bv = f64::NEG_INFINITY;
             for (i, q) in curves.iter().enumerate() {
                 let y = (x - q.c) / q.spread;
@@ -416,30 +617,43 @@ fn top_at(family: Family, k: f64, curves: &[Curve], x: f64) -> Top {
                     best = top;
                 }
             }
+            return best;
         }
-        Family::Cosine { .. } => {
-            let mut bv = 0.0;
-            for (i, q) in curves.iter().enumerate() {
-                let y = x - q.c;
-                // Inside the flat top no cosine is needed, nor where the
-                // curve cannot beat the best so far.
-                let (v, top) = if q.in_top(x) {
-                    (q.level, Top::Flat(i))
-                } else if y.abs() > q.spread || q.s.min(q.level) <= bv {
-                    continue;
-                } else {
-                    let v = q.s * 0.5 * (1.0 + (k * y).cos());
-                    if v >= q.level {
-                        (q.level, Top::Flat(i))
-                    } else {
-                        (v, Top::Curve(i))
-                    }
-                };
-                if v > bv {
-                    bv = v;
-                    best = top;
+    }
+    let mut bv = 0.0;
+    for (i, q) in curves.iter().enumerate() {
+        let y = x - q.c;
+        // Inside the flat top no exp or cosine is needed, nor where the
+        // curve cannot beat the best so far.
+        let (v, top) = if q.in_top(x) {
+            (q.level, Top::Flat(i))
+        } else if q.s.min(q.level) <= bv {
+            continue;
+        } else {
+            let v = match family {
+                Family::Gaussian => {
+                    let t = y / q.spread;
+                    q.s * (-0.5 * t * t).exp()
                 }
+                Family::Cosine { .. } if y.abs() > q.spread => continue,
+                Family::Cosine { .. } => q.s * 0.5 * (1.0 + (k * y).cos()),
+            };
+            if v >= q.level {
+                (q.level, Top::Flat(i))
+            } else {
+                (v, Top::Curve(i))
             }
+        };
+        if v > bv {
+            bv = v;
+            best = top;
+        }
+    }
+    for (i, p) in polys.iter().enumerate() {
+        let v = knots_right(p, x);
+        if v > bv {
+            bv = v;
+            best = Top::Pl(i);
         }
     }
     best

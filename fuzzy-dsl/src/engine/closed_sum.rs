@@ -296,10 +296,18 @@ mod tests {
                     },
                 })
                 .collect();
-            let family = Family::of(&terms).expect("one family");
+            let pl = vec![Vec::new(); terms.len()];
+            let family = Family::of(&terms, &pl).expect("one family");
             for agg in [SNorm::Max, SNorm::ProbabilisticSum, SNorm::UnboundedSum] {
                 let got = if agg == SNorm::Max {
-                    closed_max::centroid(family, &terms, &acts, range, &mut curves, &mut pts)
+                    let buf = closed_max::Buffers {
+                        curves: &mut curves,
+                        pts: &mut pts,
+                        spans: &mut Vec::new(),
+                        arena: &mut Vec::new(),
+                        tmp: &mut Vec::new(),
+                    };
+                    closed_max::centroid(family, (&terms, &pl), &acts, range, buf)
                 } else {
                     centroid(
                         family,

@@ -86,9 +86,10 @@ pub(crate) struct OutVar {
     /// ([`super::monotone`]); `None` when some term has none (or the range
     /// is not finite), and for all-PL outputs, which never need them.
     pub mono: Option<Vec<super::monotone::Monotone>>,
-    /// Some when every term is a Gaussian, or a Cosine of one width: then the
-    /// centroid has a closed form under MAX ([`super::closed_max`]), SUM and,
-    /// for Gaussians, ASUM ([`super::closed_sum`]).
+    /// Some when every curved term is a Gaussian, or a Cosine of one width,
+    /// and the others are PL: then the MAX centroid has a closed form
+    /// ([`super::closed_max`]); without PL terms so have SUM and, for
+    /// Gaussians, ASUM ([`super::closed_sum`]).
     pub closed: Option<super::closed_max::Family>,
     /// Fired conclusions of the current evaluation (capacity reserved).
     pub acts: Vec<Act>,
@@ -335,7 +336,7 @@ pub(crate) fn compile(fb: &FunctionBlock) -> Result<Compiled, EngineError> {
                 .collect::<Option<Vec<_>>>()
         };
         let closed = if finite && !all_pl {
-            super::closed_max::Family::of(&terms)
+            super::closed_max::Family::of(&terms, &pl)
         } else {
             None
         };

@@ -89,7 +89,7 @@ fn state(o: &OutVar, acts: &[Act], x: f64, vars: Vars<'_>) -> (State, f64) {
 /// pieces, so an error δ in the switch's position changes the integrals by
 /// O(δ²); `xtol` is set far below what the quadrature tolerance needs. It
 /// also ends the search where rounding noise in `g` would stall it.
-fn illinois(
+pub(crate) fn illinois(
     g: &mut dyn FnMut(f64) -> f64,
     (mut a, mut b): (f64, f64),
     (mut ga, mut gb): (f64, f64),

@@ -57,8 +57,11 @@ impl Scratch {
             curved: Vec::with_capacity(2 * brk),
             gk: Vec::with_capacity(2 * brk),
             closed: Vec::with_capacity(closed_max::MAX_CLOSED),
+            // PL activations add their knots and crossings (beyond this
+            // the closed form declines rather than allocate).
             closed_pts: Vec::with_capacity(
-                closed_max::points_capacity(N_ACT * terms).max(2 * closed_max::MAX_CLOSED + 2),
+                closed_max::points_capacity(N_ACT * terms).max(2 * closed_max::MAX_CLOSED + 2)
+                    + 16 * brk,
             ),
             products: Vec::with_capacity(closed_sum::products_capacity(closed_sum::MAX_ASUM)),
         }
@@ -246,10 +249,15 @@ fn quadrature(
         merge_max(o, s);
         if kind == IntegralKind::Cog {
             if let Some(family) = o.closed {
-                let (c, pts) = (&mut s.closed, &mut s.closed_pts);
-                let acts = &s.merged;
-                if let Some(r) = closed_max::centroid(family, &o.terms, acts, (o.lo, o.hi), c, pts)
-                {
+                let buf = closed_max::Buffers {
+                    curves: &mut s.closed,
+                    pts: &mut s.closed_pts,
+                    spans: &mut s.spans,
+                    arena: &mut s.arena,
+                    tmp: &mut s.a,
+                };
+                let terms = (&o.terms[..], &o.pl[..]);
+                if let Some(r) = closed_max::centroid(family, terms, &s.merged, (o.lo, o.hi), buf) {
                     return r;
                 }
             }

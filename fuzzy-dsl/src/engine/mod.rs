@@ -69,7 +69,9 @@
 //!   `engine::curved`). COG under MAX of only Gaussians, or only Cosines of
 //!   one width, with MIN or PROD activation has a closed form: every
 //!   crossing and every piece's integral is known exactly (module
-//!   `engine::closed_max`); so has COG under SUM of either family, and
+//!   `engine::closed_max`; with PL terms beside them, a segment's crossings
+//!   with a curve are solved on intervals of fixed convexity, module
+//!   `engine::line_curve`); so has COG under SUM of either family, and
 //!   under ASUM of Gaussians, by inclusion–exclusion over products of
 //!   Gaussians (module `engine::closed_sum`).
 //! * **COGS, WeightedAverage, WeightedSum** are fuzzylite's weighted
@@ -87,6 +89,7 @@ mod compile;
 mod curved;
 mod defuzz;
 mod function;
+mod line_curve;
 mod membership;
 mod monotone;
 pub mod norms;
