@@ -118,7 +118,7 @@ impl Curve {
 /// How many candidate points `n` activations can produce.
 pub(crate) fn points_capacity(n: usize) -> usize {
     let n = n.min(MAX_CLOSED);
-    3 * n * n + 4 * n + 2
+    3 * n * n + 5 * n + 2
 }
 
 /// Which piece is highest on an interval.
@@ -410,6 +410,10 @@ fn candidates(family: Family, k: f64, curves: &[Curve], (lo, hi): (f64, f64), pt
         }
     };
     for (i, p) in curves.iter().enumerate() {
+        // The peak: where a level or another top can touch the curve without
+        // crossing it, and often the middle of an interval that is symmetric
+        // about it, where a midpoint test would meet that tie.
+        push(p.c);
         if p.clipped() {
             push(p.clip.0);
             push(p.clip.1);

@@ -546,11 +546,12 @@ impl Mf {
         Some(k)
     }
 
-    /// Points where the shape has a kink or a jump (for the adaptive quadrature).
     /// Pushes every x where the term crosses `level`, when that is known in
     /// closed form (a Gaussian: `mean ± σ·√(−2·ln(level / height))`, a
-    /// Cosine: `center ± width/2π · acos(2·level/height − 1)`); `false` when
-    /// the crossings have to be searched for.
+    /// Cosine: `center ± width/2π · acos(2·level/height − 1)`, a Bell:
+    /// `center ± |width|·(height/level − 1)^(1/2·slope)`, a Sigmoid:
+    /// `inflection − ln(height/level − 1)/slope`); `false` when the crossings
+    /// have to be searched for.
     pub(crate) fn level_crossings(&self, level: f64, out: &mut Vec<f64>) -> bool {
         match self.shape {
             Shape::Cosine { center, width } if self.height > 0.0 && width > 0.0 => {
@@ -566,6 +567,31 @@ impl Mf {
                 if r > 0.0 && r < 1.0 {
                     let d = sigma.abs() * (-2.0 * r.ln()).sqrt();
                     out.extend([mean - d, mean + d]);
+                }
+                true
+            }
+            Shape::Bell {
+                center,
+                width,
+                slope,
+            } if self.height > 0.0 && width != 0.0 && slope != 0.0 && width.is_finite() => {
+                // |(x − c)/w|^{2s} = 1/r − 1.
+                let r = level / self.height;
+                if r > 0.0 && r < 1.0 {
+                    let d = width.abs() * (1.0 / r - 1.0).powf(0.5 / slope);
+                    if d.is_finite() {
+                        out.extend([center - d, center + d]);
+                    }
+                }
+                true
+            }
+            Shape::Sigmoid { inflection, slope }
+                if self.height > 0.0 && slope != 0.0 && slope.is_finite() =>
+            {
+                // exp(−a(x − c)) = 1/r − 1.
+                let r = level / self.height;
+                if r > 0.0 && r < 1.0 {
+                    out.push(inflection - (1.0 / r - 1.0).ln() / slope);
                 }
                 true
             }
@@ -695,6 +721,7 @@ impl Mf {
         }
     }
 
+    /// Points where the shape has a kink or a jump (for the adaptive quadrature).
     pub(crate) fn kinks(&self, out: &mut Vec<f64>) {
         if let Some(k) = self.knots() {
             out.extend(k.iter().map(|p| p.0));
