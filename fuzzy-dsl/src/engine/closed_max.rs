@@ -410,13 +410,15 @@ fn candidates(family: Family, k: f64, curves: &[Curve], (lo, hi): (f64, f64), pt
         }
     };
     for (i, p) in curves.iter().enumerate() {
-        // The peak: where a level or another top can touch the curve without
-        // crossing it, and often the middle of an interval that is symmetric
-        // about it, where a midpoint test would meet that tie.
-        push(p.c);
         if p.clipped() {
             push(p.clip.0);
             push(p.clip.1);
+        } else {
+            // The peak: where a level or another top can touch the curve
+            // without crossing it, and often the middle of an interval that
+            // is symmetric about it, where a midpoint test would meet that
+            // tie. (A clipped curve's peak lies inside its own flat top.)
+            push(p.c);
         }
         if let Family::Cosine { .. } = family {
             push(p.c - p.spread);
