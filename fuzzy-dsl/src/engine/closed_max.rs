@@ -159,11 +159,7 @@ pub(crate) fn centroid(
         arena,
         tmp,
     } = buf;
-    if acts.len() > MAX_CLOSED
-        || acts
-            .iter()
-            .any(|a| !matches!(a.act, Activation::Min | Activation::Prod))
-    {
+    if !supported(acts) {
         return None;
     }
     let k = wavenumber(family);
@@ -270,6 +266,14 @@ fn poly_area_moment(p: &[Pt], a: f64, b: f64) -> (f64, f64) {
     (area, moment)
 }
 
+/// At most [`MAX_CLOSED`] activations, each MIN or PROD.
+fn supported(acts: &[Act]) -> bool {
+    acts.len() <= MAX_CLOSED
+        && acts
+            .iter()
+            .all(|a| matches!(a.act, Activation::Min | Activation::Prod))
+}
+
 /// The wavenumber `2π/W` of a Cosine family (0 for Gaussians).
 pub(crate) fn wavenumber(family: Family) -> f64 {
     match family {
@@ -287,11 +291,7 @@ pub(crate) fn curves_of(
     acts: &[Act],
     curves: &mut Vec<Curve>,
 ) -> Option<f64> {
-    if acts.len() > MAX_CLOSED
-        || acts
-            .iter()
-            .any(|a| !matches!(a.act, Activation::Min | Activation::Prod))
-    {
+    if !supported(acts) {
         return None;
     }
     let k = wavenumber(family);
