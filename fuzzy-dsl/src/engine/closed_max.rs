@@ -254,16 +254,45 @@ fn poly_area_moment(p: &[Pt], a: f64, b: f64) -> (f64, f64) {
         let u = a.max(last.0);
         piece((u, last.1), (b, last.1));
     }
-    for w in p.windows(2) {
-        let ((x0, y0), (x1, y1)) = (w[0], w[1]);
-        let (u, v) = (x0.max(a), x1.min(b));
-        if x1 <= x0 || v <= u {
-            continue;
-        }
-        let at = |x: f64| y0 + (y1 - y0) * (x - x0) / (x1 - x0);
-        piece((u, at(u)), (v, at(v)));
+    for g in segments(p, (a, b)) {
+        piece((g.u, g.at(g.u)), (g.v, g.at(g.v)));
     }
     (area, moment)
+}
+
+/// A sloped or flat segment of a polyline, from `(x0, y0)` to `(x1, y1)`,
+/// cut to `[u, v]` (`u < v`) by a window.
+#[derive(Clone, Copy)]
+struct Segment {
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+    u: f64,
+    v: f64,
+}
+
+impl Segment {
+    /// The segment's line at `x`.
+    fn at(&self, x: f64) -> f64 {
+        self.y0 + (self.y1 - self.y0) * (x - self.x0) / (self.x1 - self.x0)
+    }
+}
+
+/// The segments of the polyline `p` that overlap `[a, b]` (jumps skipped).
+fn segments(p: &[Pt], (a, b): (f64, f64)) -> impl Iterator<Item = Segment> + '_ {
+    p.windows(2).filter_map(move |w| {
+        let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+        let (u, v) = (x0.max(a), x1.min(b));
+        (x1 > x0 && v > u).then_some(Segment {
+            x0,
+            y0,
+            x1,
+            y1,
+            u,
+            v,
+        })
+    })
 }
 
 /// At most [`MAX_CLOSED`] activations, each MIN or PROD.
@@ -488,23 +517,21 @@ fn pl_candidates(
         for &(x, _) in p {
             push(x);
         }
-        for seg in p.windows(2) {
-            let ((x0, y0), (x1, y1)) = (seg[0], seg[1]);
-            let (u, v) = (x0.max(lo), x1.min(hi));
-            if v <= u {
-                continue;
-            }
-            let line = |x: f64| y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+        for seg in segments(p, (lo, hi)) {
+            let Segment {
+                x0,
+                y0,
+                x1,
+                y1,
+                u,
+                v,
+            } = seg;
+            let line = |x: f64| seg.at(x);
             // Against another polyline's segments that overlap this one.
             for q in polys.iter().skip(i + 1) {
-                for other in q.windows(2) {
-                    let ((a0, b0), (a1, b1)) = (other[0], other[1]);
-                    let (s, t) = (u.max(a0), v.min(a1));
-                    if a1 <= a0 || t <= s {
-                        continue;
-                    }
-                    let at = |x: f64| b0 + (b1 - b0) * (x - a0) / (a1 - a0);
-                    let (ds, dt) = (line(s) - at(s), line(t) - at(t));
+                for other in segments(q, (u, v)) {
+                    let (s, t) = (other.u, other.v);
+                    let (ds, dt) = (line(s) - other.at(s), line(t) - other.at(t));
                     if ds * dt < 0.0 {
                         push(s + ds / (ds - dt) * (t - s));
                     }
