@@ -68,8 +68,9 @@ extern "C" {
 }
 
 fn main() {
-    let exe = std::env::current_exe().unwrap();
-    let lib_path = fmu::package::find_library(&exe).expect("libfmu.so");
+    // The library the FMUs ship: the one embedded in wmr and fcl.
+    let lib_path = Path::new(env!("CARGO_TARGET_TMPDIR")).join("abi_overhead_libfmu.so");
+    std::fs::write(&lib_path, fmu_embed::library().expect("embedded libfmu.so")).unwrap();
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
     let scenario = robot::scenario::Scenario::load(&root.join("scenarios/fig15.toml")).unwrap();
 

@@ -9,49 +9,6 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
-/// The file name of the shared library Cargo builds from this crate.
-pub const LIBRARY_FILE: &str = "libfmu.so";
-
-/// Finds `libfmu.so`: `$WMR_FMU_LIB` if set, else the newest of the copies
-/// next to `exe`, in its `deps/` folder, or in its parent (Cargo puts the
-/// library of a dependency in `target/<profile>/deps/`, and that of a selected
-/// package in `target/<profile>/`; test executables live in `deps/`).
-pub fn find_library(exe: &Path) -> Result<PathBuf, String> {
-    if let Some(p) = std::env::var_os("WMR_FMU_LIB") {
-        let p = PathBuf::from(p);
-        return if p.is_file() {
-            Ok(p)
-        } else {
-            Err(format!("WMR_FMU_LIB={} is not a file", p.display()))
-        };
-    }
-    let dir = exe.parent().unwrap_or(Path::new("."));
-    let mut candidates = vec![dir.join(LIBRARY_FILE), dir.join("deps").join(LIBRARY_FILE)];
-    if let Some(up) = dir.parent() {
-        candidates.push(up.join(LIBRARY_FILE));
-    }
-    candidates
-        .iter()
-        .filter_map(|p| {
-            let t = std::fs::metadata(p).and_then(|m| m.modified()).ok()?;
-            Some((t, p.clone()))
-        })
-        .max()
-        .map(|(_, p)| p)
-        .ok_or_else(|| {
-            format!(
-                "cannot find {LIBRARY_FILE} next to {} (looked in {}); build it with \
-                 `cargo build --release -p fmu` or set WMR_FMU_LIB",
-                exe.display(),
-                candidates
-                    .iter()
-                    .map(|p| p.display().to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )
-        })
-}
-
 /// A model identifier made from `name`: a C identifier (letters, digits, `_`).
 pub fn identifier(name: &str) -> Result<String, String> {
     let ok = !name.is_empty()
@@ -64,6 +21,51 @@ pub fn identifier(name: &str) -> Result<String, String> {
             "model name {name:?} is not a C identifier (letters, digits and _, not starting with a digit)"
         ))
     }
+}
+
+/// Writes `output` as a FuzzyController FMU of the FCL text `text`, read from
+/// `shown` (the path the user gave, for diagnostics). The model name defaults
+/// to the output file's stem; an invalid FCL file is refused with its
+/// diagnostics, and no FMU is written.
+pub fn export_fcl(
+    text: &str,
+    shown: &Path,
+    output: &Path,
+    model_name: Option<&str>,
+    library: &[u8],
+) -> Result<(), String> {
+    let name = match model_name {
+        Some(n) => identifier(n)?,
+        None => {
+            let stem = output
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            identifier(&stem).map_err(|e| format!("{e}; pass --model-name"))?
+        }
+    };
+    let file_name = shown
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "rules.fcl".into());
+    let file_name = if file_name.to_ascii_lowercase().ends_with(".fcl") {
+        file_name
+    } else {
+        format!("{file_name}.fcl")
+    };
+    let shown = shown.display().to_string();
+    let info = crate::models::fuzzy_controller::info(&name, &file_name, text).map_err(|diags| {
+        // Render against the path the user gave, not the resource name.
+        let again = fuzzy_dsl::Engine::from_fcl(text)
+            .err()
+            .map(|d| fuzzy_dsl::diag::render_all(&d, text, &shown));
+        format!(
+            "{} is not a valid FCL file:\n{}",
+            shown,
+            again.unwrap_or(diags)
+        )
+    })?;
+    write_fmu(output, &info, &name, library)
 }
 
 /// `documentation/index.html`: the model and a table of its variables.
@@ -119,16 +121,14 @@ fn options() -> SimpleFileOptions {
 }
 
 /// Writes `path` as an FMU of `info` with the given model identifier, whose
-/// binary is a copy of `library`.
+/// binary is `library` (the bytes of `libfmu.so`).
 pub fn write_fmu(
     path: &Path,
     info: &ModelInfo,
     model_identifier: &str,
-    library: &Path,
+    library: &[u8],
 ) -> Result<(), String> {
     identifier(model_identifier)?;
-    let binary =
-        std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
     let err = |e: zip::result::ZipError| format!("{}: {e}", path.display());
     let io = |e: std::io::Error| format!("{}: {e}", path.display());
     let tmp = path.with_extension("fmu.tmp");
@@ -145,7 +145,7 @@ pub fn write_fmu(
         o.unix_permissions(0o755),
     )
     .map_err(err)?;
-    z.write_all(&binary).map_err(io)?;
+    z.write_all(library).map_err(io)?;
     z.add_directory("resources/", o).map_err(err)?;
     for (name, data) in &info.resources {
         z.start_file(format!("resources/{name}"), o).map_err(err)?;
@@ -172,7 +172,7 @@ pub fn packed_models() -> Result<Vec<ModelInfo>, String> {
 }
 
 /// Writes every packed model as `<out>/<Model>.fmu`; returns the paths.
-pub fn write_packed_fmus(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn write_packed_fmus(out: &Path, library: &[u8]) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut written = Vec::new();
     for info in packed_models()? {
@@ -184,7 +184,7 @@ pub fn write_packed_fmus(out: &Path, library: &Path) -> Result<Vec<PathBuf>, Str
 }
 
 /// Writes the six FMUs and `Robot.ssp` into `out`; returns the paths.
-pub fn pack_all(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn pack_all(out: &Path, library: &[u8]) -> Result<Vec<PathBuf>, String> {
     let mut written = write_packed_fmus(out, library)?;
     let models = packed_models()?;
     let find = |name: &str| {

@@ -23,7 +23,6 @@
 //! assert_eq!(file.blocks[0].name, "t");
 //! ```
 
-pub mod capi;
 pub mod diag;
 pub mod engine;
 pub mod format;

@@ -34,20 +34,22 @@ fn fuzzylite(args: &[&str]) -> String {
     stdout
 }
 
-/// Our fuzzylite-dialect rewrite of `path`, through the `fcl` binary.
+/// Our fuzzylite-dialect rewrite of `path`, as `fcl fmt --dialect fuzzylite`
+/// makes it: the validated model written with the source's comments.
 fn rewrite(path: &Path) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_fcl"))
-        .args(["fmt", "--dialect", "fuzzylite"])
-        .arg(path)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "fcl fmt --dialect fuzzylite {} failed:\n{}",
-        path.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
+    let src = std::fs::read_to_string(path).unwrap();
+    let render = |d: &[fuzzy_dsl::Diagnostic]| {
+        fuzzy_dsl::diag::render_all(d, &src, &path.display().to_string())
+    };
+    let (file, _) = fuzzy_dsl::load(&src).unwrap_or_else(|d| panic!("{}", render(&d)));
+    fuzzy_dsl::format::format(&file, Some(&src), fuzzy_dsl::format::Dialect::Fuzzylite)
+        .unwrap_or_else(|d| {
+            panic!(
+                "fcl fmt --dialect fuzzylite {}:\n{}",
+                path.display(),
+                render(&d)
+            )
+        })
 }
 
 /// A whitespace-separated table with a header line.

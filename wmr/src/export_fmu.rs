@@ -1,5 +1,5 @@
 //! `wmr export-fmu RULES.fcl -o NAME.fmu [--model-name NAME]`: turn any valid
-//! FCL file into a FuzzyController FMU. `fcl export-fmu` runs this command.
+//! FCL file into a FuzzyController FMU (the same as `fcl export-fmu`).
 //!
 //! The model name defaults to the output file's stem; it is the FMU's
 //! `modelName` and `modelIdentifier` (so `binaries/linux64/<NAME>.so`). An
@@ -25,40 +25,9 @@ pub struct Args {
 pub fn export(rules: &Path, output: &Path, model_name: Option<&str>) -> Result<(), String> {
     let text = std::fs::read_to_string(rules)
         .map_err(|e| format!("cannot read {}: {e}", rules.display()))?;
-    let name = match model_name {
-        Some(n) => fmu::package::identifier(n)?,
-        None => {
-            let stem = output
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default();
-            fmu::package::identifier(&stem).map_err(|e| format!("{e}; pass --model-name"))?
-        }
-    };
-    let file_name = rules
-        .file_name()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "rules.fcl".into());
-    let file_name = if file_name.to_ascii_lowercase().ends_with(".fcl") {
-        file_name
-    } else {
-        format!("{file_name}.fcl")
-    };
-    let shown = rules.display().to_string();
-    let info = fmu::models::fuzzy_controller::info(&name, &file_name, &text).map_err(|diags| {
-        // Render against the path the user gave, not the resource name.
-        let again = fuzzy_dsl::Engine::from_fcl(&text)
-            .err()
-            .map(|d| fuzzy_dsl::diag::render_all(&d, &text, &shown));
-        format!(
-            "{} is not a valid FCL file:\n{}",
-            shown,
-            again.unwrap_or(diags)
-        )
-    })?;
-    let exe = std::env::current_exe().map_err(|e| format!("cannot locate wmr: {e}"))?;
-    let lib = fmu::package::find_library(&exe)?;
-    fmu::package::write_fmu(output, &info, &name, &lib)
+    let lib = fmu_embed::library().map_err(|e| e.to_string())?;
+    crate::pack::warn_if_not_portable();
+    fmu::package::export_fcl(&text, rules, output, model_name, &lib)
 }
 
 /// Runs the command.

@@ -1,9 +1,9 @@
 //! `wmr pack`: write the six FMUs and Robot.ssp into a directory.
 //!
 //! The FMUs all carry a copy of the one FMI library built from the `fmu` crate
-//! (`libfmu.so`), renamed to `binaries/linux64/<modelIdentifier>.so`. It is found
-//! next to this executable (Cargo builds it into `target/<profile>/deps/` as part
-//! of building `wmr`), or at `$WMR_FMU_LIB`.
+//! (`libfmu.so`), renamed to `binaries/linux64/<modelIdentifier>.so`. It is
+//! embedded in this executable at build time (crate `fmu-embed`), so `wmr`
+//! needs no file beside it; `$WMR_FMU_LIB` replaces it at run time.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -18,9 +18,20 @@ pub struct Args {
 
 /// Packs everything into `out`; returns the files written.
 pub fn pack(out: &std::path::Path) -> Result<Vec<PathBuf>, String> {
-    let exe = std::env::current_exe().map_err(|e| format!("cannot locate wmr: {e}"))?;
-    let lib = fmu::package::find_library(&exe)?;
+    let lib = fmu_embed::library().map_err(|e| e.to_string())?;
+    warn_if_not_portable();
     fmu::package::pack_all(out, &lib)
+}
+
+/// Says on stderr when the embedded library needs the build machine's glibc.
+pub fn warn_if_not_portable() {
+    if !fmu_embed::PORTABLE && std::env::var_os("WMR_FMU_LIB").is_none() {
+        eprintln!(
+            "wmr: note: the FMUs' library was {}; they need this machine's glibc or newer \
+             (install cargo-zigbuild and ziglang, then rebuild, for FMUs that load on glibc 2.17)",
+            fmu_embed::HOW_BUILT
+        );
+    }
 }
 
 /// Runs the command.

@@ -1,7 +1,8 @@
 //! `wmr simulate`: Simulate a scenario file: metrics (--json), figure (--svg), time series (--csv).
 //!
-//! Exit status: 0 when the run completed (whether or not the target was reached:
-//! the metrics say), 1 when the scenario or an output file is bad.
+//! Exit status: 0 when every robot reached its target (within 5 cm, with no
+//! collision), 2 when the run completed but some robot did not, 1 when the
+//! scenario or an output file is bad. The outputs are written in every case.
 
 use robot::metrics::Metrics;
 use robot::scenario::Scenario;
@@ -11,6 +12,10 @@ use std::process::ExitCode;
 
 /// Arguments of `wmr simulate`.
 #[derive(clap::Args)]
+#[command(
+    after_help = "Exit status: 0 when every robot reached its target (within 5 cm, no collision); \
+2 when the run completed but some robot did not; 1 on errors (a bad scenario or output file)."
+)]
 pub struct Args {
     /// The scenario file (TOML).
     file: PathBuf,
@@ -28,7 +33,8 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: Args) -> ExitCode {
     match simulate(&args) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(2),
         Err(e) => {
             eprintln!("wmr simulate: {e}");
             ExitCode::from(1)
@@ -36,7 +42,8 @@ pub fn run(args: Args) -> ExitCode {
     }
 }
 
-fn simulate(args: &Args) -> Result<(), String> {
+/// Runs the scenario and writes the outputs; returns whether every robot arrived.
+fn simulate(args: &Args) -> Result<bool, String> {
     let scenario = Scenario::load(&args.file).map_err(|e| e.to_string())?;
     let record = args.svg.is_some() || args.csv.is_some();
     let mut sim = Simulation::new(&scenario, record)?;
@@ -55,7 +62,7 @@ fn simulate(args: &Args) -> Result<(), String> {
     } else {
         print_summary(&metrics);
     }
-    Ok(())
+    Ok(metrics.reached)
 }
 
 fn print_summary(m: &Metrics) {

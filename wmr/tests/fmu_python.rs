@@ -4,282 +4,191 @@
 //! Python is `$WMR_PYTHON`, else `<workspace>/.venv/bin/python`. A missing
 //! Python or package fails the tests (it does not skip them).
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-use std::sync::OnceLock;
+/// In a module of its own so that `scripts/test.sh` runs this slow suite as a
+/// step of its own (`-- python::`) and skips it in the main run.
+mod python {
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("workspace root")
-        .to_path_buf()
-}
+    use std::path::{Path, PathBuf};
+    use std::process::Command;
+    use std::sync::OnceLock;
 
-fn python() -> PathBuf {
-    let py = std::env::var_os("WMR_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join(".venv/bin/python"));
-    let ok = Command::new(&py)
-        .args(["-c", "import fmpy, fmu_manipulation_toolbox"])
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    assert!(
-        ok,
-        "{} cannot import fmpy and fmu_manipulation_toolbox: run `bash scripts/setup.sh` \
+    fn root() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .expect("workspace root")
+            .to_path_buf()
+    }
+
+    fn python() -> PathBuf {
+        let py = std::env::var_os("WMR_PYTHON")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| root().join(".venv/bin/python"));
+        let ok = Command::new(&py)
+            .args(["-c", "import fmpy, fmu_manipulation_toolbox"])
+            .status()
+            .map(|s| s.success())
+            .unwrap_or(false);
+        assert!(
+            ok,
+            "{} cannot import fmpy and fmu_manipulation_toolbox: run `bash scripts/setup.sh` \
          (or set WMR_PYTHON)",
-        py.display()
-    );
-    py
-}
+            py.display()
+        );
+        py
+    }
 
-fn wmr() -> &'static str {
-    env!("CARGO_BIN_EXE_wmr")
-}
+    fn wmr() -> &'static str {
+        env!("CARGO_BIN_EXE_wmr")
+    }
 
-/// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wmr-fmu-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+    /// A fresh scratch directory for one test.
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("wmr-fmu-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
 
-/// `wmr pack` into a shared directory, once per test binary.
-fn packed() -> &'static Path {
-    static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let d = scratch("pack");
+    /// `wmr pack` into a shared directory, once per test binary.
+    fn packed() -> &'static Path {
+        static DIR: OnceLock<PathBuf> = OnceLock::new();
+        DIR.get_or_init(|| {
+            let d = scratch("pack");
+            let out = Command::new(wmr())
+                .args(["pack", "--out"])
+                .arg(&d)
+                .output()
+                .unwrap();
+            assert!(
+                out.status.success(),
+                "wmr pack failed: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            d
+        })
+    }
+
+    fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
+        let out = Command::new(python())
+            .arg(root().join("tests/python").join(script))
+            .args(args)
+            .output()
+            .unwrap();
+        let text = format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        println!("{text}");
+        assert!(out.status.success(), "{script} failed:\n{text}");
+        text
+    }
+
+    /// The models `wmr pack` writes (Robot, Formation, Kinematics, DistanceSensor,
+    /// PositionDirection, FuzzyController).
+    fn packed_models() -> Vec<String> {
+        fmu::package::packed_models()
+            .expect("model metadata")
+            .into_iter()
+            .map(|m| m.model_name)
+            .collect()
+    }
+
+    #[test]
+    fn pack_writes_every_fmu_and_the_ssp() {
+        let models = packed_models();
+        for m in [
+            "Robot",
+            "Formation",
+            "Kinematics",
+            "DistanceSensor",
+            "PositionDirection",
+            "FuzzyController",
+        ] {
+            assert!(models.iter().any(|n| n == m), "{m} is not packed");
+        }
+        for m in &models {
+            assert!(
+                packed().join(format!("{m}.fmu")).is_file(),
+                "{m}.fmu missing"
+            );
+        }
+        assert!(packed().join("Robot.ssp").is_file(), "Robot.ssp missing");
+    }
+
+    #[test]
+    fn fmpy_validate_and_fmutool_check_pass_for_every_packed_fmu() {
+        let models = packed_models();
+        let files: Vec<PathBuf> = models
+            .iter()
+            .map(|m| packed().join(format!("{m}.fmu")))
+            .collect();
+        let args: Vec<&std::ffi::OsStr> = files.iter().map(|p| p.as_os_str()).collect();
+        let text = run_python("check_fmus.py", &args);
+        assert!(
+            text.contains(&format!("{} passed, 0 failed", models.len())),
+            "{text}"
+        );
+    }
+
+    fn simulate_json(scenario: &Path, dir: &Path) -> PathBuf {
         let out = Command::new(wmr())
-            .args(["pack", "--out"])
-            .arg(&d)
+            .arg("simulate")
+            .arg(scenario)
+            .arg("--json")
             .output()
             .unwrap();
         assert!(
             out.status.success(),
-            "wmr pack failed: {}",
+            "wmr simulate {} failed: {}",
+            scenario.display(),
             String::from_utf8_lossy(&out.stderr)
         );
-        d
-    })
-}
-
-fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
-    // `fcl export-fmu` (run by some scripts) finds `wmr` through WMR_EXE,
-    // since the test's `fcl` is built in a target directory of its own.
-    let out = Command::new(python())
-        .env("WMR_EXE", wmr())
-        .arg(root().join("tests/python").join(script))
-        .args(args)
-        .output()
-        .unwrap();
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    println!("{text}");
-    assert!(out.status.success(), "{script} failed:\n{text}");
-    text
-}
-
-/// The models `wmr pack` writes (Robot, Formation, Kinematics, DistanceSensor,
-/// PositionDirection, FuzzyController).
-fn packed_models() -> Vec<String> {
-    fmu::package::packed_models()
-        .expect("model metadata")
-        .into_iter()
-        .map(|m| m.model_name)
-        .collect()
-}
-
-#[test]
-fn pack_writes_every_fmu_and_the_ssp() {
-    let models = packed_models();
-    for m in [
-        "Robot",
-        "Formation",
-        "Kinematics",
-        "DistanceSensor",
-        "PositionDirection",
-        "FuzzyController",
-    ] {
-        assert!(models.iter().any(|n| n == m), "{m} is not packed");
+        let p = dir.join(format!(
+            "{}.json",
+            scenario.file_stem().unwrap().to_string_lossy()
+        ));
+        std::fs::write(&p, &out.stdout).unwrap();
+        p
     }
-    for m in &models {
-        assert!(
-            packed().join(format!("{m}.fmu")).is_file(),
-            "{m}.fmu missing"
+
+    #[test]
+    fn robot_fmu_in_fmpy_reproduces_wmr_simulate() {
+        let dir = scratch("robot-vs-sim");
+        let fmu = packed().join("Robot.fmu");
+        for fig in ["fig15", "fig16", "fig17"] {
+            let scenario = root().join(format!("scenarios/{fig}.toml"));
+            let json = simulate_json(&scenario, &dir);
+            let text = run_python(
+                "robot_vs_simulate.py",
+                &[fmu.as_os_str(), scenario.as_os_str(), json.as_os_str()],
+            );
+            assert!(text.contains("1 passed, 0 failed"), "{text}");
+        }
+    }
+
+    #[test]
+    fn robot_ssp_in_fmpy_reaches_the_fig16_target_like_robot_fmu() {
+        let ssp = packed().join("Robot.ssp");
+        let fmu = packed().join("Robot.fmu");
+        let scenario = root().join("scenarios/fig16.toml");
+        let text = run_python(
+            "ssp_fig16.py",
+            &[ssp.as_os_str(), fmu.as_os_str(), scenario.as_os_str()],
         );
+        assert!(text.contains("1 passed, 0 failed"), "{text}");
     }
-    assert!(packed().join("Robot.ssp").is_file(), "Robot.ssp missing");
-}
 
-#[test]
-fn fmpy_validate_and_fmutool_check_pass_for_every_packed_fmu() {
-    let models = packed_models();
-    let files: Vec<PathBuf> = models
-        .iter()
-        .map(|m| packed().join(format!("{m}.fmu")))
-        .collect();
-    let args: Vec<&std::ffi::OsStr> = files.iter().map(|p| p.as_os_str()).collect();
-    let text = run_python("check_fmus.py", &args);
-    assert!(
-        text.contains(&format!("{} passed, 0 failed", models.len())),
-        "{text}"
-    );
-}
-
-fn simulate_json(scenario: &Path, dir: &Path) -> PathBuf {
-    let out = Command::new(wmr())
-        .arg("simulate")
-        .arg(scenario)
-        .arg("--json")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "wmr simulate {} failed: {}",
-        scenario.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let p = dir.join(format!(
-        "{}.json",
-        scenario.file_stem().unwrap().to_string_lossy()
-    ));
-    std::fs::write(&p, &out.stdout).unwrap();
-    p
-}
-
-#[test]
-fn robot_fmu_in_fmpy_reproduces_wmr_simulate() {
-    let dir = scratch("robot-vs-sim");
-    let fmu = packed().join("Robot.fmu");
-    for fig in ["fig15", "fig16", "fig17"] {
-        let scenario = root().join(format!("scenarios/{fig}.toml"));
+    #[test]
+    fn formation_fmu_in_fmpy_reproduces_wmr_simulate_of_fig19() {
+        let dir = scratch("formation-vs-sim");
+        let fmu = packed().join("Formation.fmu");
+        let scenario = root().join("scenarios/fig19.toml");
         let json = simulate_json(&scenario, &dir);
         let text = run_python(
-            "robot_vs_simulate.py",
+            "formation_vs_simulate.py",
             &[fmu.as_os_str(), scenario.as_os_str(), json.as_os_str()],
         );
         assert!(text.contains("1 passed, 0 failed"), "{text}");
     }
-}
-
-#[test]
-fn robot_ssp_in_fmpy_reaches_the_fig16_target_like_robot_fmu() {
-    let ssp = packed().join("Robot.ssp");
-    let fmu = packed().join("Robot.fmu");
-    let scenario = root().join("scenarios/fig16.toml");
-    let text = run_python(
-        "ssp_fig16.py",
-        &[ssp.as_os_str(), fmu.as_os_str(), scenario.as_os_str()],
-    );
-    assert!(text.contains("1 passed, 0 failed"), "{text}");
-}
-
-#[test]
-fn formation_fmu_in_fmpy_reproduces_wmr_simulate_of_fig19() {
-    let dir = scratch("formation-vs-sim");
-    let fmu = packed().join("Formation.fmu");
-    let scenario = root().join("scenarios/fig19.toml");
-    let json = simulate_json(&scenario, &dir);
-    let text = run_python(
-        "formation_vs_simulate.py",
-        &[fmu.as_os_str(), scenario.as_os_str(), json.as_os_str()],
-    );
-    assert!(text.contains("1 passed, 0 failed"), "{text}");
-}
-
-/// `fcl`, built for this test. Cargo does not rebuild another package's
-/// binary for this test, so build it here (a no-op when it is fresh), or a
-/// stale `fcl eval` would be compared.
-///
-/// It is built in a target directory of its own (`<target>/fcl-for-tests`):
-/// building one binary alone resolves dependency features without the
-/// dev-dependencies, and in the shared target directory that would rebuild
-/// and overwrite the hash-less (cdylib) `libfmu.rlib` and `libfuzzy_dsl.rlib`
-/// that the doctests run after this test link against.
-fn fcl() -> PathBuf {
-    static BUILT: OnceLock<PathBuf> = OnceLock::new();
-    BUILT
-        .get_or_init(|| {
-            let profile_dir = Path::new(wmr()).parent().expect("profile directory");
-            let target = profile_dir
-                .parent()
-                .expect("target directory")
-                .join("fcl-for-tests");
-            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-            let mut cmd = Command::new(cargo);
-            cmd.args(["build", "-p", "fuzzy-dsl", "--bin", "fcl", "--target-dir"])
-                .arg(&target);
-            let profile = if cfg!(debug_assertions) {
-                "debug"
-            } else {
-                cmd.arg("--release");
-                "release"
-            };
-            assert!(cmd.status().unwrap().success(), "cannot build fcl");
-            let fcl = target.join(profile).join("fcl");
-            assert!(fcl.is_file(), "{} missing after building it", fcl.display());
-            fcl
-        })
-        .clone()
-}
-
-#[test]
-fn fcl_export_fmu_on_the_fuzzylite_examples_equals_fcl_eval() {
-    let examples = Path::new("/usr/share/doc/fuzzylite/examples");
-    assert!(
-        examples.is_dir(),
-        "{} is missing: run `bash scripts/setup.sh` (Debian package fuzzylite)",
-        examples.display()
-    );
-    let mut files = Vec::new();
-    let mut stack = vec![examples.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "fcl") {
-                files.push(p);
-            }
-        }
-    }
-    files.sort();
-    assert_eq!(files.len(), 18, "expected the 18 Debian fuzzylite examples");
-    let dir = scratch("fcl-export");
-    let fcl = fcl();
-    let mut args: Vec<&std::ffi::OsStr> = vec![fcl.as_os_str(), dir.as_os_str()];
-    args.extend(files.iter().map(|p| p.as_os_str()));
-    let text = run_python("fcl_export_vs_eval.py", &args);
-    assert!(text.contains("18 passed, 0 failed"), "{text}");
-}
-
-#[test]
-fn fcl_export_fmu_refuses_invalid_fcl_with_diagnostics() {
-    let dir = scratch("fcl-bad");
-    let bad = dir.join("bad.fcl");
-    std::fs::write(
-        &bad,
-        "FUNCTION_BLOCK x\nVAR_INPUT a : REAL; END_VAR\nFUZZIFY a TERM lo := (0,1) (1,0) END_FUZZIFY\nEND_FUNCTION_BLOCK\n",
-    )
-    .unwrap();
-    let fmu = dir.join("bad.fmu");
-    let out = Command::new(fcl())
-        .env("WMR_EXE", wmr())
-        .arg("export-fmu")
-        .arg(&bad)
-        .arg("-o")
-        .arg(&fmu)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{err}");
-    assert!(
-        err.contains("bad.fcl:3:"),
-        "diagnostic with file:line:col expected: {err}"
-    );
-    assert!(!fmu.exists(), "no FMU may be written for invalid FCL");
 }

@@ -124,3 +124,34 @@ fn bad_scenario_names_key_and_line() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read"));
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn exit_status_is_2_when_a_robot_does_not_reach_its_target() {
+    let dir = temp_dir("unreached");
+    let short = dir.join("short.toml");
+    let text = std::fs::read_to_string(scenario("fig15"))
+        .unwrap()
+        .replace("t_max = 600.0", "t_max = 5.0");
+    std::fs::write(&short, text).unwrap();
+    let out = wmr()
+        .args(["simulate", short.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("metrics still printed");
+    assert_eq!(v["reached"], false);
+
+    let help = wmr().args(["simulate", "--help"]).output().unwrap();
+    let help = String::from_utf8_lossy(&help.stdout);
+    assert!(
+        help.contains("Exit status: 0 when every robot reached"),
+        "{help}"
+    );
+    assert!(help.contains("2 when"), "{help}");
+    std::fs::remove_dir_all(dir).ok();
+}

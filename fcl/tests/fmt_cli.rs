@@ -130,3 +130,25 @@ fn write_and_check_cannot_be_combined() {
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(std::fs::read_to_string(&path).unwrap(), MESSY);
 }
+
+#[test]
+fn the_projects_own_rule_files_are_formatted() {
+    let rules = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rules");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&rules)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "fcl"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2, "rules/*.fcl: {files:?}");
+    for f in &files {
+        let out = fcl(&["fmt", "--check"], f);
+        assert!(
+            out.status.success(),
+            "{} is not in canonical form: run `fcl fmt --write {}`\n{}",
+            f.display(),
+            f.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}

@@ -1,7 +1,11 @@
+//! `fuzzy-capi`: the C API (`fz_*`) of the `fuzzy-dsl` engine, as its own shared
+//! library (`libfuzzy_dsl.so`), so that no other library (the FMUs' among them)
+//! exports it.
+//!
 //! The C API (`fz_*`) for embedding the engine in C and C++ programs.
 //!
 //! The header `include/fuzzy_dsl.h` is generated from this file by cbindgen
-//! (a test fails when it is stale; `FZ_BLESS=1 cargo test -p fuzzy-dsl --test
+//! (a test fails when it is stale; `FZ_BLESS=1 cargo test -p fuzzy-capi --test
 //! capi_header` rewrites it).
 //!
 //! Conventions:
@@ -15,8 +19,8 @@
 //! - No Rust panic crosses the boundary: every export catches it and reports
 //!   [`FZ_ERR_PANIC`] (or returns NULL).
 
-use crate::diag::render_all;
-use crate::engine::Engine;
+use fuzzy_dsl::diag::render_all;
+use fuzzy_dsl::engine::Engine;
 use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};

@@ -1,5 +1,5 @@
 //! The checked-in C header `include/fuzzy_dsl.h` is what cbindgen generates from
-//! `src/capi.rs` with `cbindgen.toml`. Run with `FZ_BLESS=1` to rewrite it.
+//! `src/lib.rs` with `cbindgen.toml`. Run with `FZ_BLESS=1` to rewrite it.
 
 use std::path::Path;
 
@@ -10,7 +10,7 @@ fn header_is_up_to_date() {
         cbindgen::Config::from_file(crate_dir.join("cbindgen.toml")).expect("read cbindgen.toml");
     let bindings = cbindgen::Builder::new()
         .with_config(config)
-        .with_src(crate_dir.join("src/capi.rs"))
+        .with_src(crate_dir.join("src/lib.rs"))
         .generate()
         .expect("cbindgen generates the header");
     let mut generated = Vec::new();
@@ -25,8 +25,8 @@ fn header_is_up_to_date() {
     let checked_in = std::fs::read_to_string(&header).unwrap_or_default();
     assert!(
         checked_in == generated,
-        "{} is stale: it differs from what cbindgen generates from src/capi.rs.\n\
-         Regenerate it with `FZ_BLESS=1 cargo test -p fuzzy-dsl --test capi_header`.",
+        "{} is stale: it differs from what cbindgen generates from src/lib.rs.\n\
+         Regenerate it with `FZ_BLESS=1 cargo test -p fuzzy-capi --test capi_header`.",
         header.display()
     );
     // The generated header really declares the whole API.

@@ -1,0 +1,119 @@
+//! `fcl export-fmu` from the outside: the FMUs it writes, stepped in fmpy, equal
+//! `fcl eval` on fuzzylite's examples, and an invalid file is refused with its
+//! diagnostics. Python is `$WMR_PYTHON`, else `<workspace>/.venv/bin/python`
+//! (`bash scripts/setup.sh` makes it); a missing Python fails the test.
+
+/// In a module of its own so that `scripts/test.sh` runs this slow suite as a
+/// step of its own (`-- python::`) and skips it in the main run.
+mod python {
+
+    use std::path::{Path, PathBuf};
+    use std::process::Command;
+
+    fn root() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .expect("workspace root")
+            .to_path_buf()
+    }
+
+    fn fcl() -> &'static str {
+        env!("CARGO_BIN_EXE_fcl")
+    }
+
+    fn python() -> PathBuf {
+        let py = std::env::var_os("WMR_PYTHON")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| root().join(".venv/bin/python"));
+        let ok = Command::new(&py)
+            .args(["-c", "import fmpy"])
+            .status()
+            .is_ok_and(|s| s.success());
+        assert!(
+            ok,
+            "{} cannot import fmpy: run `bash scripts/setup.sh` (or set WMR_PYTHON)",
+            py.display()
+        );
+        py
+    }
+
+    /// A fresh scratch directory for one test.
+    fn scratch(name: &str) -> PathBuf {
+        let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fcl-export-{name}"));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
+        let out = Command::new(python())
+            .arg(root().join("tests/python").join(script))
+            .args(args)
+            .output()
+            .unwrap();
+        let text = format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        println!("{text}");
+        assert!(out.status.success(), "{script} failed:\n{text}");
+        text
+    }
+
+    #[test]
+    fn fcl_export_fmu_on_the_fuzzylite_examples_equals_fcl_eval() {
+        let examples = Path::new("/usr/share/doc/fuzzylite/examples");
+        assert!(
+            examples.is_dir(),
+            "{} is missing: run `bash scripts/setup.sh` (Debian package fuzzylite)",
+            examples.display()
+        );
+        let mut files = Vec::new();
+        let mut stack = vec![examples.to_path_buf()];
+        while let Some(d) = stack.pop() {
+            for e in std::fs::read_dir(&d).unwrap() {
+                let p = e.unwrap().path();
+                if p.is_dir() {
+                    stack.push(p);
+                } else if p.extension().is_some_and(|x| x == "fcl") {
+                    files.push(p);
+                }
+            }
+        }
+        files.sort();
+        assert_eq!(files.len(), 18, "expected the 18 Debian fuzzylite examples");
+        let dir = scratch("fcl-export");
+        let fcl = PathBuf::from(fcl());
+        let mut args: Vec<&std::ffi::OsStr> = vec![fcl.as_os_str(), dir.as_os_str()];
+        args.extend(files.iter().map(|p| p.as_os_str()));
+        let text = run_python("fcl_export_vs_eval.py", &args);
+        assert!(text.contains("18 passed, 0 failed"), "{text}");
+    }
+
+    #[test]
+    fn fcl_export_fmu_refuses_invalid_fcl_with_diagnostics() {
+        let dir = scratch("fcl-bad");
+        let bad = dir.join("bad.fcl");
+        std::fs::write(
+        &bad,
+        "FUNCTION_BLOCK x\nVAR_INPUT a : REAL; END_VAR\nFUZZIFY a TERM lo := (0,1) (1,0) END_FUZZIFY\nEND_FUNCTION_BLOCK\n",
+    )
+    .unwrap();
+        let fmu = dir.join("bad.fmu");
+        let out = Command::new(fcl())
+            .arg("export-fmu")
+            .arg(&bad)
+            .arg("-o")
+            .arg(&fmu)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains("bad.fcl:3:"),
+            "diagnostic with file:line:col expected: {err}"
+        );
+        assert!(!fmu.exists(), "no FMU may be written for invalid FCL");
+    }
+}
