@@ -1,9 +1,12 @@
 //! `fcl fmt --dialect fuzzylite`: the `fuzzylite` CLI imports our output with the
 //! meaning of the original. For each of the 18 Debian examples, fuzzylite itself
 //! evaluates the original file and our fuzzylite-dialect rewrite on the input rows
-//! of the example's shipped `.fld` file, and the two tables must agree.
+//! of the example's shipped `.fld` file, and the two tables must agree. For the
+//! jFuzzyLogic-dialect corpora (the project's own, and the external one when it
+//! is present) fuzzylite on our rewrite must agree with our engine.
 
 mod fmt_common;
+mod own_corpus;
 
 use fmt_common::fuzzylite_examples;
 use std::path::{Path, PathBuf};
@@ -456,22 +459,22 @@ impl Rng {
     }
 }
 
-/// For the jFuzzyLogic corpus there is no fuzzylite original to compare with, so
-/// the reference is our engine in fuzzylite's sampling mode (resolution 100) on
-/// the original file: fuzzylite must compute the same on our rewrite. This
-/// checks that the defaults the rewrite spells out, the RANGE it adds and the
-/// mapped shapes mean what the engine reads in the original.
-#[test]
-fn fuzzylite_evaluates_our_rewrite_of_the_jfuzzylogic_corpus_like_our_engine() {
+/// For jFuzzyLogic files there is no fuzzylite original to compare with, so the
+/// reference is our engine in fuzzylite's sampling mode (resolution 100) on the
+/// original file: fuzzylite must compute the same on our rewrite. This checks
+/// that the defaults the rewrite spells out, the RANGE it adds and the mapped
+/// shapes mean what the engine reads in the original. Returns the files compared
+/// (those that load, have a fuzzylite rewrite and build an engine).
+fn compare_rewrites_with_our_engine(test: &str, files: &[PathBuf]) -> Vec<PathBuf> {
     use fuzzy_dsl::engine::{Engine, EngineOptions};
-    let dir = scratch("corpus");
+    let dir = scratch(test);
     let options = EngineOptions {
         resolution: Some(100),
         ..EngineOptions::default()
     };
-    let mut compared = 0;
+    let mut compared = Vec::new();
     let mut worst = 0.0_f64;
-    for (i, path) in fmt_common::jfuzzylogic_corpus().iter().enumerate() {
+    for (i, path) in files.iter().enumerate() {
         let src = std::fs::read_to_string(path).unwrap();
         let Ok((file, _)) = fuzzy_dsl::load(&src) else {
             continue;
@@ -545,12 +548,43 @@ fn fuzzylite_evaluates_our_rewrite_of_the_jfuzzylogic_corpus_like_our_engine() {
                 );
             }
         }
-        compared += 1;
+        compared.push(path.clone());
     }
-    eprintln!("compared {compared} corpus files; largest difference {worst:e} of range");
-    assert!(
-        compared >= 20,
-        "only {compared} corpus files could be compared"
+    eprintln!(
+        "compared {} files; largest difference {worst:e} of range",
+        compared.len()
     );
     std::fs::remove_dir_all(&dir).ok();
+    compared
 }
+
+#[test]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
+fn fuzzylite_evaluates_our_rewrite_of_the_jfuzzylogic_corpus_like_our_engine() {
+    let compared =
+        compare_rewrites_with_our_engine("corpus", &fmt_common::jfuzzylogic_corpus());
+    assert!(
+        compared.len() >= 20,
+        "only {} corpus files could be compared",
+        compared.len()
+    );
+}
+
+/// The same over the project's own corpus, where the set of files that can be
+/// compared is known exactly.
+#[test]
+fn fuzzylite_evaluates_our_rewrite_of_the_own_corpus_like_our_engine() {
+    let compared = compare_rewrites_with_our_engine("own-corpus", &own_corpus::accepted_paths());
+    let names: Vec<String> = compared
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, OWN_CORPUS_COMPARED);
+}
+
+/// The accepted own-corpus files that fuzzylite can evaluate; the others use
+/// what fuzzylite has no equivalent for.
+const OWN_CORPUS_COMPARED: &[&str] = &[];

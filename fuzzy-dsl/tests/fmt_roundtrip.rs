@@ -1,9 +1,11 @@
-//! `fcl fmt` round trips on real files: the 18 fuzzylite examples and every file of
-//! the jFuzzyLogic corpus that parses. For each file the formatted text parses to
+//! `fcl fmt` round trips on real files: the 18 fuzzylite examples, every accepted
+//! file of the project's own corpus (`tests/corpus/`), and every file of the
+//! external jFuzzyLogic corpus that parses (ignored when that corpus is absent). For each file the formatted text parses to
 //! an equal model, formatting it again changes nothing, and every comment text
 //! survives.
 
 mod fmt_common;
+mod own_corpus;
 
 use fmt_common::{fuzzylite_examples, jfuzzylogic_corpus, sorted_by_kind};
 use fuzzy_dsl::format::format_iec;
@@ -55,6 +57,19 @@ fn fuzzylite_examples_round_trip() {
 }
 
 #[test]
+fn own_corpus_round_trips() {
+    let files = own_corpus::accepted_paths();
+    assert_eq!(files.len(), own_corpus::ACCEPTED.len());
+    for path in &files {
+        assert!(round_trip(path), "{}: does not parse", path.display());
+    }
+}
+
+#[test]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn jfuzzylogic_corpus_round_trips() {
     let files = jfuzzylogic_corpus();
     let parsed = files.iter().filter(|p| round_trip(p)).count();

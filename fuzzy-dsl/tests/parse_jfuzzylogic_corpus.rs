@@ -1,21 +1,19 @@
-//! The jFuzzyLogic corpus (`../shared/fcl-corpus/jfuzzylogic/`, 64 files from the
-//! jFuzzyLogic repository): every file passes `fcl check`, or is rejected with
-//! exactly the errors listed here, each with the reason it is rejected.
+//! The external jFuzzyLogic corpus (64 files from the jFuzzyLogic repository, not
+//! part of this repository): every file passes `fcl check`, or is rejected with
+//! exactly the errors listed here, each with the reason it is rejected. The
+//! build script looks for it at `$FCL_CORPUS_DIR`, else at
+//! `../shared/fcl-corpus/jfuzzylogic` next to the workspace; when it is absent
+//! these tests are ignored. `parse_own_corpus.rs` runs the same kinds of checks on
+//! the project's own corpus, always.
 
 use fuzzy_dsl::model::*;
 use std::path::PathBuf;
 
+/// The corpus directory the build script found (`FCL_CORPUS_DIR`, or
+/// `../shared/fcl-corpus/jfuzzylogic` next to the workspace); without it every
+/// test here is ignored.
 fn corpus() -> PathBuf {
-    let dir = std::env::var_os("FCL_JFUZZYLOGIC_CORPUS").map_or_else(
-        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/fcl-corpus/jfuzzylogic"),
-        PathBuf::from,
-    );
-    assert!(
-        dir.is_dir(),
-        "the jFuzzyLogic corpus is missing at {} (set FCL_JFUZZYLOGIC_CORPUS)",
-        dir.display()
-    );
-    dir
+    PathBuf::from(env!("FCL_CORPUS_RESOLVED"))
 }
 
 fn read(name: &str) -> String {
@@ -151,6 +149,7 @@ fn errors(src: &str) -> Vec<String> {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn the_table_covers_exactly_the_64_files() {
     let mut on_disk: Vec<String> = std::fs::read_dir(corpus())
         .expect("readable corpus")
@@ -169,6 +168,7 @@ fn the_table_covers_exactly_the_64_files() {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn accepted_files_pass_check() {
     for name in ACCEPTED {
         let src = read(name);
@@ -179,6 +179,7 @@ fn accepted_files_pass_check() {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn rejected_files_give_exactly_these_errors() {
     for (name, why, expected) in REJECTED {
         let got = errors(&read(name));
@@ -192,6 +193,7 @@ fn block(name: &str) -> FunctionBlock {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn tipper_keeps_accu_in_the_rule_block_and_weights() {
     let fb = block("fcl_tipper.fcl");
     let rb = &fb.rule_blocks[0];
@@ -213,6 +215,7 @@ fn tipper_keeps_accu_in_the_rule_block_and_weights() {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn jfuzzylogic_shapes_map_onto_the_model() {
     let fb = block("fcl_membershipFunctionsDemo.fcl");
     let mf = |v: &str, t: &str| fb.variable(v).and_then(|v| v.term(t)).map(|t| t.mf.clone());
@@ -295,6 +298,7 @@ fn jfuzzylogic_shapes_map_onto_the_model() {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn not_forms_and_parentheses() {
     let fb = block("fcl_testDeMorgan_1.fcl");
     let rules = &fb.rule_blocks[0].rules;
@@ -328,6 +332,7 @@ fn not_forms_and_parentheses() {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn range_after_a_declaration_and_functions() {
     let fb = block("fcl_z.fcl");
     let t = fb.variable("temperature").expect("temperature");
@@ -346,6 +351,7 @@ fn range_after_a_declaration_and_functions() {
 }
 
 #[test]
+#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
 fn gaussian_outputs_without_range_get_the_jfuzzylogic_universe() {
     let fb = block("fcl_QoS_MamdaniQoSFewRules.fcl");
     let out = fb.variable("service_quality").expect("output");

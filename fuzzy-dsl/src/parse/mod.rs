@@ -506,8 +506,7 @@ mod tests {
         let mut out = Vec::new();
         let mut dirs = vec![
             std::path::PathBuf::from("/usr/share/doc/fuzzylite/examples"),
-            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-                .join("../../shared/fcl-corpus/jfuzzylogic"),
+            std::path::PathBuf::from(env!("FCL_CORPUS_RESOLVED")),
         ];
         while let Some(d) = dirs.pop() {
             let Ok(rd) = std::fs::read_dir(&d) else {

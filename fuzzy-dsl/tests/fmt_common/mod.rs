@@ -48,12 +48,11 @@ pub fn fuzzylite_examples() -> Vec<PathBuf> {
     fcl_files(&fuzzylite_examples_dir())
 }
 
-/// The jFuzzyLogic corpus: `$FCL_CORPUS_DIR`, or `../shared/fcl-corpus/jfuzzylogic`
-/// next to the workspace.
+/// The external jFuzzyLogic corpus, where the build script found it
+/// (`$FCL_CORPUS_DIR`, or `../shared/fcl-corpus/jfuzzylogic` next to the
+/// workspace). Only tests compiled with `cfg(fcl_corpus)` run this.
 pub fn jfuzzylogic_corpus() -> Vec<PathBuf> {
-    let dir = std::env::var_os("FCL_CORPUS_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join("../shared/fcl-corpus/jfuzzylogic"));
+    let dir = PathBuf::from(env!("FCL_CORPUS_RESOLVED"));
     assert!(
         dir.is_dir(),
         "the jFuzzyLogic corpus is missing at {} (set FCL_CORPUS_DIR)",
