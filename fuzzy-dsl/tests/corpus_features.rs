@@ -152,11 +152,8 @@ fn lexical(src: &str, code: &str, file: &FclFile, seen: &mut BTreeSet<&'static s
     };
     let ws = words(code);
     add(
-        ws.iter().any(|(_, w)| {
-            KEYWORDS
-                .iter()
-                .any(|k| k.eq_ignore_ascii_case(w) && k != w)
-        }),
+        ws.iter()
+            .any(|(_, w)| KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(w) && k != w)),
         "keywords-any-case",
     );
     for (prefix, f) in [
@@ -164,10 +161,7 @@ fn lexical(src: &str, code: &str, file: &FclFile, seen: &mut BTreeSet<&'static s
         ("/*", "comment-block"),
         ("//", "comment-line"),
     ] {
-        add(
-            file.comments.iter().any(|c| c.text.starts_with(prefix)),
-            f,
-        );
+        add(file.comments.iter().any(|c| c.text.starts_with(prefix)), f);
     }
     add(src.contains("\r\n"), "crlf");
     add(src.starts_with('\u{FEFF}'), "bom");
@@ -192,8 +186,9 @@ fn lexical(src: &str, code: &str, file: &FclFile, seen: &mut BTreeSet<&'static s
     );
     add(
         ws.iter().any(|(_, w)| {
-            w.split_once('.')
-                .is_some_and(|(_, frac)| frac.len() >= 12 && frac.bytes().all(|c| c.is_ascii_digit()))
+            w.split_once('.').is_some_and(|(_, frac)| {
+                frac.len() >= 12 && frac.bytes().all(|c| c.is_ascii_digit())
+            })
         }),
         "long-decimals",
     );
@@ -209,7 +204,10 @@ fn structure(code: &str, file: &FclFile, seen: &mut BTreeSet<&'static str>) {
     for fb in &file.blocks {
         let (inputs, outputs) = (fb.inputs().count(), fb.outputs().count());
         add(
-            fb.variables.first().is_some_and(|v| v.kind == VarKind::Output) && inputs > 0,
+            fb.variables
+                .first()
+                .is_some_and(|v| v.kind == VarKind::Output)
+                && inputs > 0,
             "outputs-declared-first",
         );
         add(inputs > 0 && outputs == 0, "inputs-only");
@@ -221,8 +219,13 @@ fn structure(code: &str, file: &FclFile, seen: &mut BTreeSet<&'static str>) {
         );
         for v in &fb.variables {
             if let Some(r) = v.range_span {
-                let in_block = v.block_span.is_some_and(|b| b.start <= r.start && r.end <= b.end);
-                add(!in_block && r.start > v.span.start, "range-after-declaration");
+                let in_block = v
+                    .block_span
+                    .is_some_and(|b| b.start <= r.start && r.end <= b.end);
+                add(
+                    !in_block && r.start > v.span.start,
+                    "range-after-declaration",
+                );
                 add(
                     in_block && v.terms.first().is_some_and(|t| t.span.start < r.start),
                     "range-after-terms",
@@ -254,8 +257,14 @@ fn defuzzify(v: &Variable, add: &mut impl FnMut(bool, &'static str)) {
     add(has_terms && d.method.is_none(), "no-method");
     add(d.method == Some(DefuzzMethod::Cog), "method-cog");
     add(d.method == Some(DefuzzMethod::Cogs), "method-cogs");
-    add(d.method == Some(DefuzzMethod::WeightedAverage), "method-cogf");
-    add(d.default.explicit && !d.default.keep_previous, "default-value");
+    add(
+        d.method == Some(DefuzzMethod::WeightedAverage),
+        "method-cogf",
+    );
+    add(
+        d.default.explicit && !d.default.keep_previous,
+        "default-value",
+    );
     add(d.default.keep_previous, "default-nc");
     let all = |p: fn(&Membership) -> bool| has_terms && v.terms.iter().all(|t| p(&t.mf));
     add(
@@ -371,7 +380,9 @@ fn rule_text(text: &str, seen: &mut BTreeSet<&'static str>) {
     }
     for (k, (at, w)) in ws.iter().enumerate() {
         let after_is = k > 0 && ws[k - 1].1.eq_ignore_ascii_case("IS");
-        if w.eq_ignore_ascii_case("NOT") && !after_is && !text[at + 3..].trim_start().starts_with('(')
+        if w.eq_ignore_ascii_case("NOT")
+            && !after_is
+            && !text[at + 3..].trim_start().starts_with('(')
         {
             seen.insert("not-bare");
         }
@@ -484,7 +495,10 @@ fn every_file_the_readme_lists_shows_its_feature() {
             let seen = by_file
                 .get(&f)
                 .unwrap_or_else(|| panic!("{feature}: {f} is not an accepted corpus file"));
-            assert!(seen.contains(feature.as_str()), "{f} does not show {feature}");
+            assert!(
+                seen.contains(feature.as_str()),
+                "{f} does not show {feature}"
+            );
         }
     }
 }
@@ -506,24 +520,23 @@ fn the_readme_lists_the_rejected_files() {
     let mut listed: Vec<String> = readme
         .lines()
         .filter(|l| l.starts_with("| `"))
-        .map(|l| l.trim_matches('|').split('|').next().unwrap().trim().trim_matches('`').to_string())
+        .map(|l| {
+            l.trim_matches('|')
+                .split('|')
+                .next()
+                .unwrap()
+                .trim()
+                .trim_matches('`')
+                .to_string()
+        })
         .filter(|n| n.ends_with(".fcl"))
         .collect();
     listed.sort();
-    let mut expected: Vec<String> = own_corpus::REJECTED.iter().map(|r| r.0.to_string()).collect();
+    let mut expected: Vec<String> = own_corpus::REJECTED
+        .iter()
+        .map(|r| r.0.to_string())
+        .collect();
     expected.sort();
     assert_eq!(listed, expected);
 }
 
-#[test]
-fn zz_print_features() {
-    let mut m: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
-    for name in own_corpus::ACCEPTED {
-        for f in features(&own_corpus::read(name)) {
-            m.entry(f).or_default().push(name);
-        }
-    }
-    for f in FEATURES {
-        eprintln!("FEAT {f} {:?}", m.get(f));
-    }
-}

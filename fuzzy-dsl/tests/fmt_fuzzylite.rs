@@ -564,8 +564,7 @@ fn compare_rewrites_with_our_engine(test: &str, files: &[PathBuf]) -> Vec<PathBu
     ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
 )]
 fn fuzzylite_evaluates_our_rewrite_of_the_jfuzzylogic_corpus_like_our_engine() {
-    let compared =
-        compare_rewrites_with_our_engine("corpus", &fmt_common::jfuzzylogic_corpus());
+    let compared = compare_rewrites_with_our_engine("corpus", &fmt_common::jfuzzylogic_corpus());
     assert!(
         compared.len() >= 20,
         "only {} corpus files could be compared",

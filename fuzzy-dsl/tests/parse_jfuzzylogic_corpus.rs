@@ -149,7 +149,10 @@ fn errors(src: &str) -> Vec<String> {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn the_table_covers_exactly_the_64_files() {
     let mut on_disk: Vec<String> = std::fs::read_dir(corpus())
         .expect("readable corpus")
@@ -168,7 +171,10 @@ fn the_table_covers_exactly_the_64_files() {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn accepted_files_pass_check() {
     for name in ACCEPTED {
         let src = read(name);
@@ -179,7 +185,10 @@ fn accepted_files_pass_check() {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn rejected_files_give_exactly_these_errors() {
     for (name, why, expected) in REJECTED {
         let got = errors(&read(name));
@@ -193,7 +202,10 @@ fn block(name: &str) -> FunctionBlock {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn tipper_keeps_accu_in_the_rule_block_and_weights() {
     let fb = block("fcl_tipper.fcl");
     let rb = &fb.rule_blocks[0];
@@ -215,7 +227,10 @@ fn tipper_keeps_accu_in_the_rule_block_and_weights() {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn jfuzzylogic_shapes_map_onto_the_model() {
     let fb = block("fcl_membershipFunctionsDemo.fcl");
     let mf = |v: &str, t: &str| fb.variable(v).and_then(|v| v.term(t)).map(|t| t.mf.clone());
@@ -298,7 +313,10 @@ fn jfuzzylogic_shapes_map_onto_the_model() {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn not_forms_and_parentheses() {
     let fb = block("fcl_testDeMorgan_1.fcl");
     let rules = &fb.rule_blocks[0].rules;
@@ -332,7 +350,10 @@ fn not_forms_and_parentheses() {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn range_after_a_declaration_and_functions() {
     let fb = block("fcl_z.fcl");
     let t = fb.variable("temperature").expect("temperature");
@@ -351,7 +372,10 @@ fn range_after_a_declaration_and_functions() {
 }
 
 #[test]
-#[cfg_attr(not(fcl_corpus), ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR")]
+#[cfg_attr(
+    not(fcl_corpus),
+    ignore = "external jFuzzyLogic corpus not found; set FCL_CORPUS_DIR"
+)]
 fn gaussian_outputs_without_range_get_the_jfuzzylogic_universe() {
     let fb = block("fcl_QoS_MamdaniQoSFewRules.fcl");
     let out = fb.variable("service_quality").expect("output");
