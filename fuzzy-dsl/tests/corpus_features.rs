@@ -539,4 +539,3 @@ fn the_readme_lists_the_rejected_files() {
     expected.sort();
     assert_eq!(listed, expected);
 }
-

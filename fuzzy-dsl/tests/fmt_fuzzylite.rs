@@ -584,6 +584,20 @@ fn fuzzylite_evaluates_our_rewrite_of_the_own_corpus_like_our_engine() {
     assert_eq!(names, OWN_CORPUS_COMPARED);
 }
 
-/// The accepted own-corpus files that fuzzylite can evaluate; the others use
-/// what fuzzylite has no equivalent for.
-const OWN_CORPUS_COMPARED: &[&str] = &[];
+/// The accepted own-corpus files that fuzzylite can evaluate. The others use what
+/// it has no equivalent for, and `fcl fmt --dialect fuzzylite` says so:
+/// `ferry_rudder.fcl` (NOT around OR with AND : PROD and no OR set),
+/// `orchard_two_blocks.fcl` (two function blocks), `parcel_sorter.fcl`
+/// (SINGLETONS), `shape_gallery.fcl` (a singleton input term) and
+/// `standby_no_rules.fcl` (an output without terms or RANGE).
+const OWN_CORPUS_COMPARED: &[&str] = &[
+    "aquarium_heater.fcl",
+    "battery_charger.fcl",
+    "bike_gears_crlf.fcl",
+    "espresso_sugeno.fcl",
+    "greenhouse_misting.fcl",
+    "kiln_lowercase.fcl",
+    "pond_pump.fcl",
+    "ski_lift_norms.fcl",
+    "solar_tracker_range.fcl",
+];
