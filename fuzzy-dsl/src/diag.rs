@@ -5,6 +5,8 @@
 //! by the source line and a caret under the offending text.
 
 use crate::model::Span;
+use crate::span::floor_char;
+pub use crate::span::line_col;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 
@@ -103,24 +105,6 @@ impl Diagnostic {
         }
         out
     }
-}
-
-/// 1-based line and column (in characters) of byte offset `pos` in `src`.
-pub fn line_col(src: &str, pos: usize) -> (usize, usize) {
-    let pos = floor_char(src, pos.min(src.len()));
-    let before = &src[..pos];
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let col = before[line_start..].chars().count() + 1;
-    (line, col)
-}
-
-fn floor_char(src: &str, mut pos: usize) -> usize {
-    pos = pos.min(src.len());
-    while !src.is_char_boundary(pos) {
-        pos -= 1;
-    }
-    pos
 }
 
 /// Renders every diagnostic, errors and warnings in source order.

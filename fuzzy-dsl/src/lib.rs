@@ -5,7 +5,9 @@
 //! compiles a validated [`model::FunctionBlock`] into an [`engine::Engine`] that
 //! evaluates exactly and without allocating.
 //!
-//! Data flows one way: text → [`parse`] → [`model`] → [`validate`] → [`engine`].
+//! Data flows one way: text → [`syntax`] (statements) → [`parse`] (assembly) →
+//! [`model`] → [`validate`] → [`engine`]. [`names`] is the one table of FCL
+//! words that the parser, the validator and the writers in [`format`] share.
 //!
 //! ```
 //! let src = "FUNCTION_BLOCK t
@@ -28,7 +30,10 @@ pub mod diag;
 pub mod engine;
 pub mod format;
 pub mod model;
+pub mod names;
 pub mod parse;
+pub mod span;
+pub mod syntax;
 pub mod validate;
 
 pub use diag::{Diagnostic, Severity};

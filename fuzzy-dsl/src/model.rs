@@ -10,29 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// A byte range `start..end` in the source text.
-///
-/// `PartialEq` always returns `true`, so that spans do not affect model equality.
-#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
-pub struct Span {
-    /// First byte.
-    pub start: usize,
-    /// One past the last byte.
-    pub end: usize,
-}
-
-impl Span {
-    /// A span covering `start..end`.
-    pub fn new(start: usize, end: usize) -> Self {
-        Span { start, end }
-    }
-}
-
-impl PartialEq for Span {
-    fn eq(&self, _other: &Self) -> bool {
-        true
-    }
-}
+pub use crate::span::Span;
 
 /// A parsed FCL file: one or more function blocks plus the comments found in it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]

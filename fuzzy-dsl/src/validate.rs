@@ -8,9 +8,11 @@
 
 use crate::diag::Diagnostic;
 use crate::model::{
-    Antecedent, DefuzzMethod, FclFile, FnExpr, FunctionBlock, Membership, SNorm, Span, TNorm, Term,
+    Antecedent, DefuzzMethod, FclFile, FnExpr, FunctionBlock, Membership, RuleBlock, Span, Term,
     VarKind, Variable,
 };
+use crate::names::operators;
+use crate::names::suggest::did_you_mean;
 use std::collections::{HashMap, HashSet};
 use std::hash::{BuildHasherDefault, Hasher};
 
@@ -177,11 +179,9 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
         }
     }
     let inputs = fb.inputs().count();
-    let mut used_terms: Set<(&str, &str)> = Set::default();
-    let mut used_vars: Set<&str> = Set::default();
-    let mut concluded: Set<&str> = Set::default();
+    let mut used = Usage::default();
     for v in &fb.variables {
-        variable(v, &vars, inputs, &mut used_vars, out);
+        variable(v, &vars, inputs, &mut used.vars, out);
     }
 
     let mut rb_names: Set<&str> = Set::default();
@@ -192,78 +192,96 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
                 rb.span,
             ));
         }
-        if rb.rules.is_empty() {
-            out.push(Diagnostic::error(
-                format!("{} has no rules", rule_block_name(&rb.name)),
+        rule_block(rb, &vars, &mut used, out);
+    }
+    unused(fb, &used, out);
+}
+
+/// What the rules of a function block use and conclude.
+#[derive(Default)]
+struct Usage<'m> {
+    /// `(variable, term)` pairs used in antecedents or conclusions.
+    terms: Set<(&'m str, &'m str)>,
+    /// Variables used in antecedents (or in FUNCTION terms).
+    vars: Set<&'m str>,
+    /// Variables concluded by some rule.
+    concluded: Set<&'m str>,
+}
+
+/// The checks of one rule block and its rules.
+fn rule_block<'m>(
+    rb: &'m RuleBlock,
+    vars: &Map<&'m str, &'m Variable>,
+    used: &mut Usage<'m>,
+    out: &mut Vec<Diagnostic>,
+) {
+    if rb.rules.is_empty() {
+        out.push(Diagnostic::error(
+            format!("{} has no rules", rule_block_name(&rb.name)),
+            rb.span,
+        ));
+    }
+    if let (Some(and), Some(or)) = (rb.and, rb.or) {
+        let dual = operators::dual(and);
+        if dual != or {
+            let and = operators::word(operators::TNORMS, and);
+            let (or, dual) = (
+                operators::word(operators::SNORMS, or),
+                operators::word(operators::SNORMS, dual),
+            );
+            out.push(Diagnostic::warning(
+                format!(
+                    "AND : {and} and OR : {or} are not a De Morgan pair ({and} goes with {dual})"
+                ),
                 rb.span,
             ));
         }
-        if let (Some(and), Some(or)) = (rb.and, rb.or) {
-            let dual = de_morgan(and);
-            if dual != Some(or) {
-                let advice = match dual {
-                    Some(d) => format!(" ({} goes with {})", tnorm_name(and), snorm_name(d)),
-                    None => String::new(),
-                };
-                out.push(Diagnostic::warning(
-                    format!(
-                        "AND : {} and OR : {} are not a De Morgan pair{advice}",
-                        tnorm_name(and),
-                        snorm_name(or)
-                    ),
-                    rb.span,
+    }
+    let mut labels: Set<&str> = Set::default();
+    for rule in &rb.rules {
+        let what = rule_name(rule);
+        if let Some(l) = &rule.label {
+            if !labels.insert(l.as_str()) {
+                out.push(Diagnostic::error(
+                    format!("duplicate rule number {l} in {}", rule_block_name(&rb.name)),
+                    rule.span,
                 ));
             }
         }
-        let mut labels: Set<&str> = Set::default();
-        for rule in &rb.rules {
-            let what = rule_name(rule);
-            if let Some(l) = &rule.label {
-                if !labels.insert(l.as_str()) {
-                    out.push(Diagnostic::error(
-                        format!("duplicate rule number {l} in {}", rule_block_name(&rb.name)),
-                        rule.span,
-                    ));
-                }
-            }
-            if let Some(w) = rule.weight {
+        if let Some(w) = rule.weight {
+            weight(w, &what, rule.span, out);
+        }
+        antecedent(&rule.antecedent, vars, &mut used.terms, &mut used.vars, out);
+        for c in &rule.conclusions {
+            if let Some(w) = c.weight {
                 weight(w, &what, rule.span, out);
             }
-            antecedent(
-                &rule.antecedent,
-                &vars,
-                &mut used_terms,
-                &mut used_vars,
-                out,
-            );
-            for c in &rule.conclusions {
-                if let Some(w) = c.weight {
-                    weight(w, &what, rule.span, out);
-                }
-                let Some(v) = vars.get(c.var.as_str()) else {
-                    out.push(undefined_variable(&c.var, c.var_span, &vars));
-                    continue;
-                };
-                if v.kind == VarKind::Input {
-                    out.push(Diagnostic::error(
-                        format!(
-                            "`{}` is an input: a conclusion must name an output or a VAR",
-                            c.var
-                        ),
-                        c.var_span,
-                    ));
-                    continue;
-                }
-                concluded.insert(v.name.as_str());
-                if v.term(&c.term).is_none() {
-                    out.push(undefined_term(v, &c.term, c.term_span));
-                } else {
-                    used_terms.insert((v.name.as_str(), c.term.as_str()));
-                }
+            let Some(v) = vars.get(c.var.as_str()) else {
+                out.push(undefined_variable(&c.var, c.var_span, vars));
+                continue;
+            };
+            if v.kind == VarKind::Input {
+                out.push(Diagnostic::error(
+                    format!(
+                        "`{}` is an input: a conclusion must name an output or a VAR",
+                        c.var
+                    ),
+                    c.var_span,
+                ));
+                continue;
+            }
+            used.concluded.insert(v.name.as_str());
+            if v.term(&c.term).is_none() {
+                out.push(undefined_term(v, &c.term, c.term_span));
+            } else {
+                used.terms.insert((v.name.as_str(), c.term.as_str()));
             }
         }
     }
+}
 
+/// Warnings for inputs, outputs and terms that no rule uses.
+fn unused(fb: &FunctionBlock, used: &Usage, out: &mut Vec<Diagnostic>) {
     let sugeno_inputs = fb
         .variables
         .iter()
@@ -272,7 +290,7 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
     for v in &fb.variables {
         match v.kind {
             VarKind::Input => {
-                if !used_vars.contains(v.name.as_str()) && !sugeno_inputs {
+                if !used.vars.contains(v.name.as_str()) && !sugeno_inputs {
                     out.push(Diagnostic::warning(
                         format!("input `{}` is never used in a rule", v.name),
                         v.span,
@@ -280,7 +298,7 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
                 }
             }
             VarKind::Output => {
-                if !concluded.contains(v.name.as_str()) {
+                if !used.concluded.contains(v.name.as_str()) {
                     out.push(Diagnostic::warning(
                         format!("no rule concludes output `{}`", v.name),
                         v.span,
@@ -290,8 +308,8 @@ fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
             VarKind::Local => {}
         }
         for t in &v.terms {
-            if !used_terms.contains(&(v.name.as_str(), t.name.as_str()))
-                && used_or_concluded(v, &used_vars, &concluded)
+            if !used.terms.contains(&(v.name.as_str(), t.name.as_str()))
+                && used_or_concluded(v, &used.vars, &used.concluded)
             {
                 out.push(Diagnostic::warning(
                     format!("term `{}` of `{}` is never used", t.name, v.name),
@@ -367,13 +385,13 @@ fn antecedent<'m>(
 fn undefined_variable(name: &str, span: Span, vars: &Map<&str, &Variable>) -> Diagnostic {
     let mut known: Vec<&str> = vars.keys().copied().collect();
     known.sort_unstable();
-    let hint = crate::parse::did_you_mean(name, &known);
+    let hint = did_you_mean(name, &known);
     Diagnostic::error(format!("undefined variable `{name}`{hint}"), span)
 }
 
 fn undefined_term(v: &Variable, term: &str, span: Span) -> Diagnostic {
     let known: Vec<&str> = v.terms.iter().map(|t| t.name.as_str()).collect();
-    let hint = crate::parse::did_you_mean(term, &known);
+    let hint = did_you_mean(term, &known);
     let msg = if known.is_empty() {
         format!("undefined term `{term}`: `{}` has no terms", v.name)
     } else {
@@ -542,7 +560,7 @@ fn membership_problem(t: &Term, inputs: usize) -> Option<String> {
     let positive = |what: &str, x: f64| {
         (x <= 0.0).then(|| format!("{what} must be positive, found {}", num(x)))
     };
-    let params: Vec<f64> = params_of(&t.mf);
+    let params: Vec<f64> = t.mf.params();
     if !finite(&params) {
         return Some("a parameter is not a finite number".to_string());
     }
@@ -624,94 +642,6 @@ fn membership_values(p: &[(f64, f64)]) -> Option<String> {
             num(q.0)
         )
     })
-}
-
-fn params_of(mf: &Membership) -> Vec<f64> {
-    let pairs = |p: &[(f64, f64)]| p.iter().flat_map(|&(x, y)| [x, y]).collect();
-    match *mf {
-        Membership::Points(ref p) | Membership::Singletons(ref p) | Membership::Discrete(ref p) => {
-            pairs(p)
-        }
-        Membership::Singleton(x) | Membership::Constant(x) => vec![x],
-        Membership::Triangle { a, b, c } => vec![a, b, c],
-        Membership::Trapezoid { a, b, c, d } | Membership::PiShape { a, b, c, d } => {
-            vec![a, b, c, d]
-        }
-        Membership::Rectangle { start, end }
-        | Membership::Ramp { start, end }
-        | Membership::SShape { start, end }
-        | Membership::ZShape { start, end } => vec![start, end],
-        Membership::Gaussian { mean, sigma } => vec![mean, sigma],
-        Membership::GaussianProduct {
-            mean_a,
-            sigma_a,
-            mean_b,
-            sigma_b,
-        } => vec![mean_a, sigma_a, mean_b, sigma_b],
-        Membership::Bell {
-            center,
-            width,
-            slope,
-        } => vec![center, width, slope],
-        Membership::Cosine { center, width } | Membership::Spike { center, width } => {
-            vec![center, width]
-        }
-        Membership::Sigmoid { inflection, slope } => vec![inflection, slope],
-        Membership::SigmoidDifference {
-            left,
-            rising,
-            falling,
-            right,
-        }
-        | Membership::SigmoidProduct {
-            left,
-            rising,
-            falling,
-            right,
-        } => vec![left, rising, falling, right],
-        Membership::Concave { inflection, end } => vec![inflection, end],
-        Membership::Binary { start, direction } => vec![start, direction],
-        Membership::Linear(ref c) => c.clone(),
-        Membership::Function { .. } => Vec::new(),
-    }
-}
-
-fn de_morgan(t: TNorm) -> Option<SNorm> {
-    Some(match t {
-        TNorm::Min => SNorm::Max,
-        TNorm::Prod => SNorm::ProbabilisticSum,
-        TNorm::BoundedDifference => SNorm::BoundedSum,
-        TNorm::DrasticProduct => SNorm::DrasticSum,
-        TNorm::EinsteinProduct => SNorm::EinsteinSum,
-        TNorm::HamacherProduct => SNorm::HamacherSum,
-        TNorm::NilpotentMinimum => SNorm::NilpotentMaximum,
-    })
-}
-
-fn tnorm_name(t: TNorm) -> &'static str {
-    match t {
-        TNorm::Min => "MIN",
-        TNorm::Prod => "PROD",
-        TNorm::BoundedDifference => "BDIF",
-        TNorm::DrasticProduct => "DPROD",
-        TNorm::EinsteinProduct => "EPROD",
-        TNorm::HamacherProduct => "HPROD",
-        TNorm::NilpotentMinimum => "NMIN",
-    }
-}
-
-fn snorm_name(s: SNorm) -> &'static str {
-    match s {
-        SNorm::Max => "MAX",
-        SNorm::ProbabilisticSum => "ASUM",
-        SNorm::BoundedSum => "BSUM",
-        SNorm::DrasticSum => "DSUM",
-        SNorm::EinsteinSum => "ESUM",
-        SNorm::HamacherSum => "HSUM",
-        SNorm::NilpotentMaximum => "NMAX",
-        SNorm::NormalizedSum => "NSUM",
-        SNorm::UnboundedSum => "SUM",
-    }
 }
 
 /// A number as a user would write it (`0.5`, `10`, `-inf`).

@@ -15,6 +15,7 @@
 //! verbatim text the model keeps, and are not placed separately.
 
 use crate::model::{FclFile, Span, VarKind};
+use crate::span::LineStarts;
 use std::collections::BTreeMap;
 
 /// A setting line inside a block; the only items without a span of their own.
@@ -300,28 +301,26 @@ struct SourceText<'s> {
     src: &'s str,
     /// Byte ranges of all comments.
     comments: Vec<Span>,
-    line_starts: Vec<usize>,
+    lines: LineStarts,
 }
 
 impl<'s> SourceText<'s> {
     fn new(src: &'s str, comments: &[crate::model::Comment]) -> SourceText<'s> {
-        let mut line_starts = vec![0];
-        line_starts.extend(src.match_indices('\n').map(|(i, _)| i + 1));
         let mut spans: Vec<Span> = comments.iter().map(|c| c.span).collect();
         spans.sort_by_key(|s| s.start);
         SourceText {
             src,
             comments: spans,
-            line_starts,
+            lines: LineStarts::new(src),
         }
     }
 
     fn line_of(&self, pos: usize) -> usize {
-        self.line_starts.partition_point(|&s| s <= pos) - 1
+        self.lines.line_of(pos)
     }
 
     fn line_start(&self, line: usize) -> usize {
-        self.line_starts[line]
+        self.lines.start(line)
     }
 
     fn in_comment(&self, pos: usize) -> bool {

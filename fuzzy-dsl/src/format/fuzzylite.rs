@@ -35,14 +35,16 @@
 //! rule whose conclusions have hedges, and names fuzzylite reserves.
 
 use super::comments::{Anchor, Placement, Setting, VarKindKey};
-use super::iec::{activation_name, fuzzylite_shape, header, hedge_name, snorm_name, tnorm_name};
-use super::number;
+use super::iec::header;
+use super::number::number;
 use super::writer::{CommentStyle, Writer};
 use crate::diag::Diagnostic;
 use crate::model::{
     Activation, Antecedent, BinOp, Conclusion, DefuzzMethod, FclFile, FnExpr, FunctionBlock,
     Membership, Rule, RuleBlock, SNorm, Span, TNorm, Term, VarKind, Variable,
 };
+use crate::names::builtins::FUZZYLITE_FUNCTIONS;
+use crate::names::operators::{self, fuzzylite_word, word};
 
 /// Words fuzzylite's rule parser treats as keywords or hedges.
 const RESERVED: [&str; 12] = [
@@ -60,12 +62,28 @@ const RESERVED: [&str; 12] = [
     "any",
 ];
 
-/// The functions fuzzylite 6's `Function` term knows.
-const FUNCTIONS: [&str; 34] = [
-    "gt", "ge", "eq", "neq", "le", "lt", "min", "max", "acos", "asin", "atan", "ceil", "cos",
-    "cosh", "exp", "abs", "fabs", "floor", "log", "log10", "round", "sin", "sinh", "sqrt", "tan",
-    "tanh", "log1p", "acosh", "asinh", "atanh", "pow", "atan2", "fmod", "expm1",
-];
+/// A construct fuzzylite cannot express exactly (reported at its span).
+#[derive(Debug, thiserror::Error)]
+enum Unwritable {
+    #[error("fuzzylite cannot scale the term `{0}` by a height")]
+    Height(String),
+    #[error("fuzzylite has no singleton term; `{0}` could only be a Constant of a COGS output")]
+    Singleton(String),
+    #[error("fuzzylite has no weighted singletons (SINGLETONS) for `{0}`")]
+    Singletons(String),
+    #[error("fuzzylite's Function cannot hold the number {}", number(*.0))]
+    NonFinite(f64),
+    #[error("fuzzylite's Function has no function `{0}`")]
+    Function(String),
+    #[error("fuzzylite cannot read the rule label `{0}`")]
+    Label(String),
+    #[error("fuzzylite cannot weigh a single conclusion of a rule whose conclusions have hedges")]
+    WeightedHedges,
+    #[error("this rule has both a rule weight and a conclusion weight; fuzzylite has one weight per rule")]
+    TwoWeights,
+    #[error("fuzzylite drops a rule with NOT (…) around AND/OR; it can only be rewritten by De Morgan's law when the block's AND and OR are dual (MIN/MAX, PROD/ASUM, …)")]
+    NotAroundNonDual,
+}
 
 pub(super) fn write(file: &FclFile, src: Option<&str>) -> Result<String, Vec<Diagnostic>> {
     let mut errors = Vec::new();
@@ -202,7 +220,7 @@ fn write_fuzzify(w: &mut Writer, v: usize, var: &Variable, errors: &mut Vec<Diag
                 &format!("TERM {} := {text};", term.name),
                 Some(Anchor::Term(0, v, t)),
             ),
-            Err(message) => errors.push(Diagnostic::error(message, term.span)),
+            Err(e) => errors.push(Diagnostic::error(e.to_string(), term.span)),
         }
     }
     if var.lock_previous || var.lock_range {
@@ -294,18 +312,10 @@ fn write_defuzzify(
                 &format!("TERM {} := {text};", term.name),
                 Some(Anchor::Term(0, v, t)),
             ),
-            Err(message) => errors.push(Diagnostic::error(message, term.span)),
+            Err(e) => errors.push(Diagnostic::error(e.to_string(), term.span)),
         }
     }
-    let method_name = match method {
-        DefuzzMethod::Cog => "COG",
-        DefuzzMethod::Coa => "COA",
-        DefuzzMethod::Lm => "LM",
-        DefuzzMethod::Rm => "RM",
-        DefuzzMethod::Mm => "MM",
-        DefuzzMethod::Cogs | DefuzzMethod::WeightedAverage => "COGS",
-        DefuzzMethod::WeightedSum => "COGSS",
-    };
+    let method_name = fuzzylite_word(operators::METHODS, method);
     w.line(
         1,
         &format!("METHOD : {method_name};"),
@@ -316,10 +326,7 @@ fn write_defuzzify(
     let accu = accumulation(fb, var).or((!is_weighted(method)).then_some(SNorm::Max));
     if let Some(accu) = accu {
         // fuzzylite spells jFuzzyLogic's SUM by its class name.
-        let name = match accu {
-            SNorm::UnboundedSum => "UnboundedSum",
-            other => snorm_name(other),
-        };
+        let name = fuzzylite_word(operators::SNORMS, accu);
         w.line(1, &format!("ACCU : {name};"), setting(Setting::Accu));
     }
     // LOCK before DEFAULT: fuzzylite's LOCK line resets the previous-value flag,
@@ -348,7 +355,7 @@ fn write_defuzzify(
 }
 
 /// The text after `:=` of a term, for an input (`method` is `None`) or an output.
-fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, String> {
+fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, Unwritable> {
     let name = &term.name;
     let supports_height = !matches!(
         term.mf,
@@ -358,9 +365,7 @@ fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, String
             | Membership::Function { .. }
     );
     if term.height != 1.0 && !supports_height {
-        return Err(format!(
-            "fuzzylite cannot scale the term `{name}` by a height"
-        ));
+        return Err(Unwritable::Height(name.clone()));
     }
     let mut text = match &term.mf {
         Membership::Points(points) => points
@@ -370,17 +375,9 @@ fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, String
             .join(" "),
         Membership::Singleton(x) => match method {
             Some(m) if is_weighted(m) => number(*x),
-            _ => {
-                return Err(format!(
-                    "fuzzylite has no singleton term; `{name}` could only be a Constant of a COGS output"
-                ))
-            }
+            _ => return Err(Unwritable::Singleton(name.clone())),
         },
-        Membership::Singletons(_) => {
-            return Err(format!(
-                "fuzzylite has no weighted singletons (SINGLETONS) for `{name}`"
-            ))
-        }
+        Membership::Singletons(_) => return Err(Unwritable::Singletons(name.clone())),
         Membership::Function { expr, .. } => {
             let mut out = String::from("Function ");
             function_expr(expr, &mut out)?;
@@ -388,7 +385,9 @@ fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, String
         }
         Membership::Constant(value) => number(*value),
         mf => {
-            let (class, params) = fuzzylite_shape(mf).expect("every other shape has a fuzzylite name");
+            let (class, params) = mf
+                .fuzzylite_form()
+                .expect("every other shape has a fuzzylite name");
             let mut text = class.to_string();
             for p in params {
                 text.push(' ');
@@ -406,8 +405,8 @@ fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, String
 
 /// Writes an expression the way fuzzylite's `Function` parses it: every compound
 /// operand in parentheses, no unary minus (`0-x`), numbers in plain notation.
-fn function_expr(e: &FnExpr, out: &mut String) -> Result<(), String> {
-    let operand = |e: &FnExpr, out: &mut String| -> Result<(), String> {
+fn function_expr(e: &FnExpr, out: &mut String) -> Result<(), Unwritable> {
+    let operand = |e: &FnExpr, out: &mut String| -> Result<(), Unwritable> {
         if matches!(e, FnExpr::Binary(..)) {
             out.push('(');
             function_expr(e, out)?;
@@ -420,10 +419,7 @@ fn function_expr(e: &FnExpr, out: &mut String) -> Result<(), String> {
     match e {
         FnExpr::Number(x) => {
             if !x.is_finite() {
-                return Err(format!(
-                    "fuzzylite's Function cannot hold the number {}",
-                    number(*x)
-                ));
+                return Err(Unwritable::NonFinite(*x));
             }
             if x.is_sign_negative() {
                 out.push_str(&format!("(0-{})", -x));
@@ -455,8 +451,8 @@ fn function_expr(e: &FnExpr, out: &mut String) -> Result<(), String> {
                 "ln" => "log".to_string(),
                 other => other.to_string(),
             };
-            if !FUNCTIONS.contains(&lower.as_str()) {
-                return Err(format!("fuzzylite's Function has no function `{name}`"));
+            if !FUZZYLITE_FUNCTIONS.contains(&lower.as_str()) {
+                return Err(Unwritable::Function(name.clone()));
             }
             out.push_str(&lower);
             out.push('(');
@@ -470,19 +466,6 @@ fn function_expr(e: &FnExpr, out: &mut String) -> Result<(), String> {
         }
     }
     Ok(())
-}
-
-/// The De Morgan dual of a T-norm.
-fn dual_of_tnorm(t: TNorm) -> Option<SNorm> {
-    Some(match t {
-        TNorm::Min => SNorm::Max,
-        TNorm::Prod => SNorm::ProbabilisticSum,
-        TNorm::BoundedDifference => SNorm::BoundedSum,
-        TNorm::DrasticProduct => SNorm::DrasticSum,
-        TNorm::EinsteinProduct => SNorm::EinsteinSum,
-        TNorm::HamacherProduct => SNorm::HamacherSum,
-        TNorm::NilpotentMinimum => SNorm::NilpotentMaximum,
-    })
 }
 
 fn write_rule_block(
@@ -499,11 +482,11 @@ fn write_rule_block(
     let ops = Operators::of(rb);
     let compound = rb.rules.iter().any(|r| has_operator(&r.antecedent));
     if rb.and.is_some() || compound {
-        let line = format!("AND : {};", tnorm_name(ops.and));
+        let line = format!("AND : {};", word(operators::TNORMS, ops.and));
         w.line(1, &line, setting(Setting::And));
     }
     if rb.or.is_some() || compound {
-        let line = format!("OR : {};", snorm_name(ops.or));
+        let line = format!("OR : {};", word(operators::SNORMS, ops.or));
         w.line(1, &line, setting(Setting::Or));
     }
     let concludes_by_area = rb.rules.iter().flat_map(|r| &r.conclusions).any(|c| {
@@ -511,7 +494,7 @@ fn write_rule_block(
             .is_some_and(|v| !is_weighted(effective_method(v)))
     });
     if rb.act.is_some() || concludes_by_area {
-        let line = format!("ACT : {};", activation_name(ops.act));
+        let line = format!("ACT : {};", word(operators::ACTIVATIONS, ops.act));
         w.line(1, &line, setting(Setting::Act));
     }
     if !rb.enabled {
@@ -525,7 +508,7 @@ fn write_rule_block(
                     w.line(1, line, anchor);
                 }
             }
-            Err(message) => errors.push(Diagnostic::error(message, rule.span)),
+            Err(e) => errors.push(Diagnostic::error(e.to_string(), rule.span)),
         }
     }
     w.close(0, 1, "END_RULEBLOCK", anchor);
@@ -559,10 +542,10 @@ impl Operators {
 }
 
 /// One or more fuzzylite rule lines for `rule`.
-fn rule_lines(ops: Operators, rule: &Rule, k: usize) -> Result<Vec<String>, String> {
+fn rule_lines(ops: Operators, rule: &Rule, k: usize) -> Result<Vec<String>, Unwritable> {
     let label = rule.label.clone().unwrap_or_else(|| (k + 1).to_string());
     if label.contains(':') {
-        return Err(format!("fuzzylite cannot read the rule label `{label}`"));
+        return Err(Unwritable::Label(label));
     }
     let mut text = String::new();
     lower_antecedent(&rule.antecedent, 0, ops, &mut text)?;
@@ -574,18 +557,13 @@ fn rule_lines(ops: Operators, rule: &Rule, k: usize) -> Result<Vec<String>, Stri
         .iter()
         .any(|c| c.weight.is_some_and(|w| w != 1.0));
     if scaled && rule.conclusions.iter().any(|c| !c.hedges.is_empty()) {
-        return Err(
-            "fuzzylite cannot weigh a single conclusion of a rule whose conclusions have hedges"
-                .into(),
-        );
+        return Err(Unwritable::WeightedHedges);
     }
-    let weight_of = |c: &Conclusion| -> Result<Option<f64>, String> {
+    let weight_of = |c: &Conclusion| -> Result<Option<f64>, Unwritable> {
         match (rule.weight, c.weight) {
             (w, None) => Ok(w),
             (None, w) => Ok(w),
-            (Some(_), Some(_)) => Err(
-                "this rule has both a rule weight and a conclusion weight; fuzzylite has one weight per rule".into(),
-            ),
+            (Some(_), Some(_)) => Err(Unwritable::TwoWeights),
         }
     };
     // One fuzzylite rule per distinct weight, in order of first appearance.
@@ -625,7 +603,7 @@ fn conclusion(c: &Conclusion) -> String {
     let mut text = format!("{} is", c.var);
     for h in &c.hedges {
         text.push(' ');
-        text.push_str(hedge_name(*h));
+        text.push_str(word(operators::HEDGES, *h));
     }
     text.push(' ');
     text.push_str(&c.term);
@@ -638,7 +616,7 @@ fn lower_antecedent(
     negations: usize,
     ops: Operators,
     out: &mut String,
-) -> Result<(), String> {
+) -> Result<(), Unwritable> {
     match a {
         Antecedent::Is(p) => {
             out.push_str(&p.var);
@@ -649,7 +627,7 @@ fn lower_antecedent(
             }
             for h in &p.hedges {
                 out.push(' ');
-                out.push_str(hedge_name(*h));
+                out.push_str(word(operators::HEDGES, *h));
             }
             if !p.term.is_empty() {
                 out.push(' ');
@@ -662,14 +640,12 @@ fn lower_antecedent(
             let is_and = matches!(a, Antecedent::And(..));
             // An even number of negations cancels; an odd one swaps AND and OR.
             let negate = negations % 2 == 1;
-            if negate && dual_of_tnorm(ops.and) != Some(ops.or) {
-                return Err(
-                    "fuzzylite drops a rule with NOT (…) around AND/OR; it can only be rewritten by De Morgan's law when the block's AND and OR are dual (MIN/MAX, PROD/ASUM, …)".into(),
-                );
+            if negate && operators::dual(ops.and) != ops.or {
+                return Err(Unwritable::NotAroundNonDual);
             }
             let op_is_and = is_and != negate;
             let pending = usize::from(negate);
-            let operand = |e: &Antecedent, out: &mut String| -> Result<(), String> {
+            let operand = |e: &Antecedent, out: &mut String| -> Result<(), Unwritable> {
                 // Negations end up on the propositions, so only AND/OR need parentheses.
                 let mut core = e;
                 while let Antecedent::Not(inner) = core {

@@ -1,12 +1,13 @@
 //! The canonical IEC writer. See the parent module for the canonical form.
 
 use super::comments::{Anchor, Placement, Setting, VarKindKey};
-use super::number;
+use super::number::number;
 use super::writer::{CommentStyle, Writer};
 use crate::model::{
-    Activation, Antecedent, Conclusion, DefuzzMethod, FclFile, FunctionBlock, Hedge, Membership,
-    Proposition, Rule, RuleBlock, SNorm, TNorm, Term, VarKind, Variable,
+    Antecedent, Conclusion, FclFile, FunctionBlock, Membership, Proposition, Rule, RuleBlock, Term,
+    VarKind, Variable,
 };
+use crate::names::operators::{self, word};
 
 pub(super) fn write(file: &FclFile, src: Option<&str>) -> String {
     let mut w = Writer::new(Placement::new(file, src), CommentStyle::Verbatim, "    ");
@@ -146,14 +147,14 @@ fn write_defuzzify(w: &mut Writer, b: usize, v: usize, var: &Variable) {
         if let Some(method) = d.method {
             w.line(
                 1,
-                &format!("METHOD : {};", method_name(method)),
+                &format!("METHOD : {};", word(operators::METHODS, method)),
                 setting(Setting::Method),
             );
         }
         if let Some(accu) = d.accu {
             w.line(
                 1,
-                &format!("ACCU : {};", snorm_name(accu)),
+                &format!("ACCU : {};", word(operators::SNORMS, accu)),
                 setting(Setting::Accu),
             );
         }
@@ -222,8 +223,9 @@ fn membership(term: &Term) -> String {
         Membership::Singletons(points) => format!("SINGLETONS {}", pairs(points)),
         Membership::Function { text, .. } => format!("FUNCTION {text}"),
         mf => {
-            let (name, params) =
-                fuzzylite_shape(mf).expect("every other shape has a fuzzylite name");
+            let (name, params) = mf
+                .fuzzylite_form()
+                .expect("every other shape has a fuzzylite name");
             let mut text = name.to_string();
             for p in params {
                 text.push(' ');
@@ -239,60 +241,6 @@ fn membership(term: &Term) -> String {
     text
 }
 
-/// The fuzzylite class name and parameters (in fuzzylite's order) of a parametric
-/// membership function; `None` for the IEC and jFuzzyLogic-only forms.
-pub(super) fn fuzzylite_shape(mf: &Membership) -> Option<(&'static str, Vec<f64>)> {
-    use Membership as M;
-    Some(match mf {
-        M::Triangle { a, b, c } => ("Triangle", vec![*a, *b, *c]),
-        M::Trapezoid { a, b, c, d } => ("Trapezoid", vec![*a, *b, *c, *d]),
-        M::Rectangle { start, end } => ("Rectangle", vec![*start, *end]),
-        M::Gaussian { mean, sigma } => ("Gaussian", vec![*mean, *sigma]),
-        M::GaussianProduct {
-            mean_a,
-            sigma_a,
-            mean_b,
-            sigma_b,
-        } => (
-            "GaussianProduct",
-            vec![*mean_a, *sigma_a, *mean_b, *sigma_b],
-        ),
-        M::Bell {
-            center,
-            width,
-            slope,
-        } => ("Bell", vec![*center, *width, *slope]),
-        M::Cosine { center, width } => ("Cosine", vec![*center, *width]),
-        M::Ramp { start, end } => ("Ramp", vec![*start, *end]),
-        M::Sigmoid { inflection, slope } => ("Sigmoid", vec![*inflection, *slope]),
-        M::SigmoidDifference {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidDifference", vec![*left, *rising, *falling, *right]),
-        M::SigmoidProduct {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidProduct", vec![*left, *rising, *falling, *right]),
-        M::SShape { start, end } => ("SShape", vec![*start, *end]),
-        M::ZShape { start, end } => ("ZShape", vec![*start, *end]),
-        M::PiShape { a, b, c, d } => ("PiShape", vec![*a, *b, *c, *d]),
-        M::Concave { inflection, end } => ("Concave", vec![*inflection, *end]),
-        M::Spike { center, width } => ("Spike", vec![*center, *width]),
-        M::Binary { start, direction } => ("Binary", vec![*start, *direction]),
-        M::Discrete(points) => (
-            "Discrete",
-            points.iter().flat_map(|&(x, y)| [x, y]).collect(),
-        ),
-        M::Constant(value) => ("Constant", vec![*value]),
-        M::Linear(coefficients) => ("Linear", coefficients.clone()),
-        M::Points(_) | M::Singleton(_) | M::Singletons(_) | M::Function { .. } => return None,
-    })
-}
-
 fn write_rule_block(w: &mut Writer, b: usize, r: usize, rb: &RuleBlock) {
     let anchor = Anchor::RuleBlock(b, r);
     let setting = |s| Some(Anchor::RuleSetting(b, r, s));
@@ -300,28 +248,28 @@ fn write_rule_block(w: &mut Writer, b: usize, r: usize, rb: &RuleBlock) {
     if let Some(and) = rb.and {
         w.line(
             1,
-            &format!("AND : {};", tnorm_name(and)),
+            &format!("AND : {};", word(operators::TNORMS, and)),
             setting(Setting::And),
         );
     }
     if let Some(or) = rb.or {
         w.line(
             1,
-            &format!("OR : {};", snorm_name(or)),
+            &format!("OR : {};", word(operators::SNORMS, or)),
             setting(Setting::Or),
         );
     }
     if let Some(act) = rb.act {
         w.line(
             1,
-            &format!("ACT : {};", activation_name(act)),
+            &format!("ACT : {};", word(operators::ACTIVATIONS, act)),
             setting(Setting::Act),
         );
     }
     if let Some(accu) = rb.accu {
         w.line(
             1,
-            &format!("ACCU : {};", snorm_name(accu)),
+            &format!("ACCU : {};", word(operators::SNORMS, accu)),
             setting(Setting::Accu),
         );
     }
@@ -401,7 +349,7 @@ fn proposition(p: &Proposition, out: &mut String) {
     }
     for h in &p.hedges {
         out.push(' ');
-        out.push_str(hedge_name(*h));
+        out.push_str(word(operators::HEDGES, *h));
     }
     if !p.term.is_empty() {
         out.push(' ');
@@ -413,7 +361,7 @@ fn conclusion(c: &Conclusion) -> String {
     let mut text = format!("{} IS", c.var);
     for h in &c.hedges {
         text.push(' ');
-        text.push_str(hedge_name(*h));
+        text.push_str(word(operators::HEDGES, *h));
     }
     text.push(' ');
     text.push_str(&c.term);
@@ -422,68 +370,4 @@ fn conclusion(c: &Conclusion) -> String {
         text.push_str(&number(weight));
     }
     text
-}
-
-/// A hedge as fuzzylite spells it.
-pub(super) fn hedge_name(h: Hedge) -> &'static str {
-    match h {
-        Hedge::Not => "not",
-        Hedge::Very => "very",
-        Hedge::Somewhat => "somewhat",
-        Hedge::Extremely => "extremely",
-        Hedge::Seldom => "seldom",
-        Hedge::Any => "any",
-    }
-}
-
-pub(super) fn method_name(m: DefuzzMethod) -> &'static str {
-    match m {
-        DefuzzMethod::Cog => "COG",
-        DefuzzMethod::Coa => "COA",
-        DefuzzMethod::Lm => "LM",
-        DefuzzMethod::Rm => "RM",
-        DefuzzMethod::Mm => "MM",
-        DefuzzMethod::Cogs => "COGS",
-        // jFuzzyLogic's and fuzzylite's spellings of the Sugeno methods.
-        DefuzzMethod::WeightedAverage => "COGF",
-        DefuzzMethod::WeightedSum => "COGSS",
-    }
-}
-
-pub(super) fn tnorm_name(t: TNorm) -> &'static str {
-    match t {
-        TNorm::Min => "MIN",
-        TNorm::Prod => "PROD",
-        TNorm::BoundedDifference => "BDIF",
-        TNorm::DrasticProduct => "DPROD",
-        TNorm::EinsteinProduct => "EPROD",
-        TNorm::HamacherProduct => "HPROD",
-        TNorm::NilpotentMinimum => "NMIN",
-    }
-}
-
-pub(super) fn snorm_name(s: SNorm) -> &'static str {
-    match s {
-        SNorm::Max => "MAX",
-        SNorm::ProbabilisticSum => "ASUM",
-        SNorm::BoundedSum => "BSUM",
-        SNorm::DrasticSum => "DSUM",
-        SNorm::EinsteinSum => "ESUM",
-        SNorm::HamacherSum => "HSUM",
-        SNorm::NilpotentMaximum => "NMAX",
-        SNorm::NormalizedSum => "NSUM",
-        SNorm::UnboundedSum => "SUM",
-    }
-}
-
-pub(super) fn activation_name(a: Activation) -> &'static str {
-    match a {
-        Activation::Min => "MIN",
-        Activation::Prod => "PROD",
-        Activation::BoundedDifference => "BDIF",
-        Activation::DrasticProduct => "DPROD",
-        Activation::EinsteinProduct => "EPROD",
-        Activation::HamacherProduct => "HPROD",
-        Activation::NilpotentMinimum => "NMIN",
-    }
 }

@@ -4,10 +4,11 @@
 //! is what reports a missing `END_*` or a misplaced statement in words when it
 //! does not, while the parser resynchronises statement by statement.
 
-use super::lower::Stmt;
-use super::names::did_you_mean;
 use crate::diag::Diagnostic;
 use crate::model::{Defuzzify, FclFile, FunctionBlock, RuleBlock, Span, VarKind, Variable};
+use crate::names::suggest::did_you_mean;
+use crate::span::line_col;
+use crate::syntax::stmt::{Stmt, StmtSink};
 
 /// The block the next statement belongs to.
 #[derive(Clone, Copy)]
@@ -76,6 +77,12 @@ pub(crate) struct Assembler<'a> {
     seen: Vec<&'static str>,
 }
 
+impl StmtSink for Assembler<'_> {
+    fn push(&mut self, stmt: Stmt) {
+        Assembler::push(self, stmt);
+    }
+}
+
 impl<'a> Assembler<'a> {
     /// A fresh assembler over `src` (used for line numbers in notes).
     pub fn new(src: &'a str) -> Self {
@@ -95,7 +102,7 @@ impl<'a> Assembler<'a> {
     }
 
     fn line_of(&self, span: Span) -> usize {
-        crate::diag::line_col(self.src, span.start).0
+        line_col(self.src, span.start).0
     }
 
     /// Reports the open section as unclosed at `at` (the statement that needed it closed).
@@ -337,65 +344,26 @@ impl<'a> Assembler<'a> {
         }
     }
 
+    /// Reports `kw` at `span` as not allowed in the open section.
+    fn misplaced(&mut self, kw: &str, span: Span, allowed: &str) {
+        let here = match self.section {
+            Section::None => "outside any block".to_string(),
+            s => format!("in a {}", s.block()),
+        };
+        self.err(
+            format!("{kw} is not allowed {here}; it belongs in {allowed}"),
+            span,
+        );
+    }
+
     /// A statement inside a block.
     fn inner(&mut self, stmt: Stmt) {
         let span = stmt.span();
         let kw = stmt.keyword();
         let section = self.section;
-        let misplaced = |this: &mut Self, allowed: &str| {
-            let here = match section {
-                Section::None => "outside any block".to_string(),
-                s => format!("in a {}", s.block()),
-            };
-            this.err(
-                format!("{kw} is not allowed {here}; it belongs in {allowed}"),
-                span,
-            );
-        };
+        let misplaced = |this: &mut Self, allowed: &str| this.misplaced(kw, span, allowed);
         match stmt {
-            Stmt::VarDecl { names, ty, span } => {
-                let Section::Var(kind, _) = section else {
-                    let first = names.first().map_or("", |n| n.0.as_str());
-                    let kws = [
-                        "TERM",
-                        "RANGE",
-                        "METHOD",
-                        "DEFAULT",
-                        "ACCU",
-                        "ACT",
-                        "ENABLED",
-                        "LOCK",
-                        "RULE",
-                        "FUZZIFY",
-                        "DEFUZZIFY",
-                        "RULEBLOCK",
-                        "VAR_INPUT",
-                        "VAR_OUTPUT",
-                        "END_VAR",
-                        "END_FUZZIFY",
-                        "END_DEFUZZIFY",
-                        "END_RULEBLOCK",
-                        "END_FUNCTION_BLOCK",
-                        "FUNCTION_BLOCK",
-                    ];
-                    let hint = did_you_mean(first, &kws);
-                    if !hint.is_empty() {
-                        let at = names.first().map_or(span, |n| n.1);
-                        self.err(
-                            format!("unknown keyword `{first}`{}", hint.replace('`', "")),
-                            at,
-                        );
-                    } else {
-                        misplaced(self, "VAR_INPUT, VAR_OUTPUT or VAR");
-                    }
-                    return;
-                };
-                let fb = self.fb.as_mut().expect("open section");
-                for (name, nspan) in names {
-                    fb.variables
-                        .push(new_variable(name, nspan, kind, ty.clone()));
-                }
-            }
+            Stmt::VarDecl { names, ty, span } => self.var_decl(names, ty, span, kw),
             Stmt::Term { term, poisoned } => {
                 let (Section::Fuzzify(i, _) | Section::Defuzzify(i, _)) = section else {
                     return misplaced(self, "FUZZIFY or DEFUZZIFY");
@@ -407,41 +375,7 @@ impl<'a> Assembler<'a> {
                     .terms
                     .push(term);
             }
-            Stmt::Range { lo, hi, span } => {
-                let fb = self.fb.as_mut();
-                let target = match (section, fb) {
-                    (Section::Fuzzify(i, _) | Section::Defuzzify(i, _), Some(fb)) => Some((i, fb)),
-                    (Section::Var(..), Some(fb)) if section_has_var(fb, section) => {
-                        let i = fb.variables.len() - 1;
-                        Some((i, fb))
-                    }
-                    (Section::Var(..), Some(_)) => {
-                        self.err("RANGE must follow a variable declaration", span);
-                        return;
-                    }
-                    _ => None,
-                };
-                let Some((i, fb)) = target else {
-                    return misplaced(
-                        self,
-                        "FUZZIFY, DEFUZZIFY or after a declaration in VAR_INPUT/VAR_OUTPUT",
-                    );
-                };
-                let v = &mut fb.variables[i];
-                if let Some(prev) = v.range_span {
-                    let (name, line) = (
-                        v.name.clone(),
-                        crate::diag::line_col(self.src, prev.start).0,
-                    );
-                    self.diags.push(
-                        Diagnostic::error(format!("RANGE of `{name}` is given twice"), span)
-                            .with_note(format!("the first RANGE is on line {line}")),
-                    );
-                } else {
-                    v.range = Some((lo, hi));
-                    v.range_span = Some(span);
-                }
-            }
+            Stmt::Range { lo, hi, span } => self.range(lo, hi, span, kw),
             Stmt::Method(..) | Stmt::Default(..) => {
                 let Section::Defuzzify(i, _) = section else {
                     return misplaced(self, "DEFUZZIFY");
@@ -522,6 +456,88 @@ impl<'a> Assembler<'a> {
                 }
             }
             _ => {}
+        }
+    }
+
+    /// Variables declared in the open VAR section.
+    fn var_decl(&mut self, names: Vec<(String, Span)>, ty: String, span: Span, kw: &str) {
+        let section = self.section;
+        let Section::Var(kind, _) = section else {
+            let first = names.first().map_or("", |n| n.0.as_str());
+            let kws = [
+                "TERM",
+                "RANGE",
+                "METHOD",
+                "DEFAULT",
+                "ACCU",
+                "ACT",
+                "ENABLED",
+                "LOCK",
+                "RULE",
+                "FUZZIFY",
+                "DEFUZZIFY",
+                "RULEBLOCK",
+                "VAR_INPUT",
+                "VAR_OUTPUT",
+                "END_VAR",
+                "END_FUZZIFY",
+                "END_DEFUZZIFY",
+                "END_RULEBLOCK",
+                "END_FUNCTION_BLOCK",
+                "FUNCTION_BLOCK",
+            ];
+            let hint = did_you_mean(first, &kws);
+            if !hint.is_empty() {
+                let at = names.first().map_or(span, |n| n.1);
+                self.err(
+                    format!("unknown keyword `{first}`{}", hint.replace('`', "")),
+                    at,
+                );
+            } else {
+                self.misplaced(kw, span, "VAR_INPUT, VAR_OUTPUT or VAR");
+            }
+            return;
+        };
+        let fb = self.fb.as_mut().expect("open section");
+        for (name, nspan) in names {
+            fb.variables
+                .push(new_variable(name, nspan, kind, ty.clone()));
+        }
+    }
+
+    /// `RANGE := (lo .. hi)` for the variable of the open section.
+    fn range(&mut self, lo: f64, hi: f64, span: Span, kw: &str) {
+        let section = self.section;
+        let fb = self.fb.as_mut();
+        let target = match (section, fb) {
+            (Section::Fuzzify(i, _) | Section::Defuzzify(i, _), Some(fb)) => Some((i, fb)),
+            (Section::Var(..), Some(fb)) if section_has_var(fb, section) => {
+                let i = fb.variables.len() - 1;
+                Some((i, fb))
+            }
+            (Section::Var(..), Some(_)) => {
+                self.err("RANGE must follow a variable declaration", span);
+                return;
+            }
+            _ => None,
+        };
+        let Some((i, fb)) = target else {
+            return self.misplaced(
+                kw,
+                span,
+                "FUZZIFY, DEFUZZIFY or after a declaration in VAR_INPUT/VAR_OUTPUT",
+            );
+        };
+        let v = &mut fb.variables[i];
+        if let Some(prev) = v.range_span {
+            let (name, line) = (v.name.clone(), line_col(self.src, prev.start).0);
+            self.diags.push(
+                Diagnostic::error(format!("RANGE of `{name}` is given twice"), span)
+                    .with_note(format!("the first RANGE is on line {line}")),
+            );
+        } else {
+            v.range = Some((lo, hi));
+            v.range_span = Some(span);
         }
     }
 

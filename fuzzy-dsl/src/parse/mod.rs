@@ -1,7 +1,15 @@
-//! FCL text → [`crate::model`]: the pest grammar in `fcl.pest` and the lowering.
+//! FCL text → [`crate::model`].
+//!
+//! The work runs one way, each step in its own module: the comments and blanks
+//! are scanned once (`syntax::trivia`); the text is split into
+//! statements (`syntax::boundary`); each statement is read (`read.rs`,
+//! by the direct rule reader `syntax::direct` or by the grammar and
+//! its lowering `syntax::lower`, with error recovery inside the
+//! statement reader); the statements are put together into the model
+//! (`assemble.rs`).
 //!
 //! First the direct pass: plain `RULE` statements (most of a large rule base) are
-//! read by a small hand-written reader (`fast.rs`) that builds exactly what the
+//! read by a small hand-written reader (`syntax/direct.rs`) that builds exactly what the
 //! grammar and the lowering would, and every other statement by the grammar, one
 //! at a time. It gives up on a file at the first statement that would need a
 //! diagnostic; that file is then read as follows, so that the diagnostics are the
@@ -13,27 +21,21 @@
 //! parse is read again one statement at a time: each failing statement yields one
 //! diagnostic, the parser skips to the next line that starts a statement and goes
 //! on, so that a file's syntax errors come out together. Either way the statements
-//! are lowered (`lower.rs`) and put together into blocks (`assemble.rs`), which
+//! are lowered (`syntax/lower.rs`) and put together into blocks (`assemble.rs`), which
 //! reports a missing `END_*` or a statement in the wrong block in words; the
 //! `file` rule of the grammar spells out the same block structure.
 
 mod assemble;
-mod fast;
-pub mod grammar;
-mod lower;
-mod names;
-mod syntax;
-mod trivia;
+mod read;
 
 use crate::diag::Diagnostic;
-use crate::model::{FclFile, Span, Term};
-use assemble::Assembler;
-use grammar::{FclParser, Rule};
-use lower::{Lower, Stmt};
-use pest::Parser;
-use trivia::Trivia;
+use crate::model::{FclFile, Span};
+use crate::syntax::expected::{self, Context};
+use crate::syntax::trivia;
+use read::{Pass, Reading};
 
-pub(crate) use names::did_you_mean;
+/// The pest parser generated from the grammar (re-exported from [`crate::syntax`]).
+pub use crate::syntax::grammar;
 
 /// Parses FCL source into the typed model. Syntax errors come back as diagnostics.
 ///
@@ -43,57 +45,31 @@ pub fn parse(src: &str) -> Result<FclFile, Vec<Diagnostic>> {
     parse_with(src, Pass::Direct)
 }
 
-/// How [`parse_with`] reads the statements (tests check that all three build
-/// the same model and report the same diagnostics).
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Pass {
-    /// Plain rules read directly (`fast.rs`), other statements by the grammar one
-    /// at a time; at the first sign of trouble the file is read again `Chunked`.
-    Direct,
-    /// Runs of statements by the grammar, chunk by chunk, broken chunks `Statementwise`.
-    #[cfg_attr(not(test), allow(dead_code))]
-    Chunked,
-    /// One statement at a time by the grammar, with error recovery.
-    Statementwise,
-}
-
-/// `parse`, reading the statements as `pass` says.
+/// `parse`, reading the statements as `pass` says: scan the trivia, read the
+/// statements into the assembler, finish the model, then (for a broken file)
+/// add the semantic errors of the partial model.
 fn parse_with(src: &str, pass: Pass) -> Result<FclFile, Vec<Diagnostic>> {
     let trivia = trivia::scan(src);
-    let mut diags: Vec<Diagnostic> = trivia.unclosed.iter().cloned().collect();
-    let mut asm = Assembler::new(src);
-
-    let mut fast_error = None;
-    if trivia.unclosed.is_none() && pass != Pass::Statementwise {
-        let done = pass == Pass::Direct && {
-            let mut direct_asm = Assembler::new(src);
-            let ok = direct(src, &trivia, &mut direct_asm);
-            if ok {
-                asm = direct_asm;
-            }
-            ok
-        };
-        if !done && !chunked(src, &trivia, &mut asm, &mut diags) {
-            fast_error = FclParser::parse(Rule::file, src).err();
-        }
-    } else {
-        recover(src, &trivia, &mut asm, &mut diags, 0, src.len());
-    }
+    let Reading {
+        asm,
+        mut diags,
+        grammar_error,
+    } = read::statements(src, &trivia, pass);
 
     let eof = trivia.token_end_before(src, src.len());
     let (mut file, mut structural, poisoned) =
         asm.finish(Span::new(eof, eof), trivia.unclosed.is_some());
     diags.append(&mut structural);
     if diags.is_empty() {
-        if let Some(e) = fast_error {
+        if let Some(e) = grammar_error {
             // The statement-wise pass found nothing: report pest's own finding.
-            let cx = syntax::Context {
+            let cx = Context {
                 src,
                 trivia: &trivia,
                 base: 0,
                 statements: assemble::ALL_STATEMENTS,
             };
-            diags.push(syntax::diagnose(&e, &cx));
+            diags.push(expected::diagnose(&e, &cx));
         }
     }
 
@@ -128,374 +104,6 @@ fn parse_with(src: &str, pass: Pass) -> Result<FclFile, Vec<Diagnostic>> {
 
 fn within(inner: Span, outer: Span) -> bool {
     outer.start <= inner.start && inner.end <= outer.end
-}
-
-/// The direct pass: plain rules by `fast::rule`, every other statement (and every
-/// rule it declines) by the grammar, one statement at a time, as in `recover`.
-/// Returns `false`, leaving `asm` to be thrown away, at anything that could make
-/// a diagnostic: a statement the grammar rejects, a misplaced declaration or a
-/// misspelt keyword, a lowering error. Such files are read again by `chunked`, so
-/// their diagnostics are exactly those of the grammar's passes.
-fn direct(src: &str, trivia: &Trivia, asm: &mut Assembler) -> bool {
-    let mut pos = trivia.skip(src, 0);
-    while pos < src.len() {
-        if let Some((rule, end)) = fast::rule(src, trivia, pos) {
-            asm.push(Stmt::Rule(rule));
-            pos = trivia.skip(src, end);
-            continue;
-        }
-        let in_var = asm.in_var_section();
-        if !in_var && unknown_word(src, pos).is_some() {
-            return false;
-        }
-        let limit = statement_limit(src, trivia, pos, in_var);
-        let Ok(mut pairs) = FclParser::parse(Rule::statement, &src[pos..limit]) else {
-            return false;
-        };
-        let Some(p) = pairs.next() else { return false };
-        let kind = p.clone().into_inner().next().map(|c| c.as_rule());
-        let end = pos + p.as_span().end();
-        // A rule without `;` ends where the grammar's look-ahead says; cut off at
-        // `limit`, it might not end there within the whole text.
-        let open_rule = kind == Some(Rule::rule_def) && !src[..end].ends_with(';');
-        if (kind == Some(Rule::var_decl) && !in_var) || open_rule || end <= pos {
-            return false;
-        }
-        let mut lower = Lower::new(pos);
-        lower.walk(p, asm);
-        if !lower.diags.is_empty() {
-            return false;
-        }
-        pos = trivia.skip(src, end);
-    }
-    true
-}
-
-/// Bytes of source per pest call in the fast pass: small enough that the token
-/// queue stays in cache while it is lowered, large enough to amortise the call.
-const CHUNK: usize = 16 * 1024;
-
-/// The fast pass: parse runs of statements, chunk by chunk, and lower them as they
-/// come. A chunk that does not parse (or holds a misplaced declaration, probably a
-/// misspelt keyword) goes through the statement-wise pass instead. Returns whether
-/// every chunk parsed.
-fn chunked(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diagnostic>) -> bool {
-    // An OPTION body may hold anything, so such files are read in one piece.
-    let whole = src
-        .as_bytes()
-        .windows(6)
-        .any(|w| w.eq_ignore_ascii_case(b"OPTION"));
-    let mut all_ok = true;
-    let mut pos = 0;
-    while pos < src.len() {
-        let end = if whole {
-            src.len()
-        } else {
-            chunk_end(src, trivia, pos)
-        };
-        match FclParser::parse(Rule::statements, &src[pos..end]) {
-            Ok(mut pairs) => {
-                let mut lower = Lower::new(pos);
-                let stmts = pairs.next().map(|p| p.into_inner());
-                let mut resumed = None;
-                for st in stmts.into_iter().flatten() {
-                    let is_decl = st
-                        .clone()
-                        .into_inner()
-                        .next()
-                        .is_some_and(|c| c.as_rule() == Rule::var_decl);
-                    if is_decl && !asm.in_var_section() {
-                        all_ok = false;
-                        let at = pos + st.as_span().start();
-                        diags.append(&mut lower.diags);
-                        resumed = Some(recover(src, trivia, asm, diags, at, end));
-                        break;
-                    }
-                    lower.walk(st, asm);
-                }
-                diags.append(&mut lower.diags);
-                pos = resumed.map_or(end, |r| r.max(end));
-            }
-            Err(_) => {
-                all_ok = false;
-                pos = recover(src, trivia, asm, diags, pos, end).max(end);
-            }
-        }
-    }
-    all_ok
-}
-
-/// Where the chunk starting at `pos` ends: at the first line after `pos + CHUNK`
-/// that starts a statement (or the end of the file).
-fn chunk_end(src: &str, trivia: &Trivia, pos: usize) -> usize {
-    let mut at = (pos + CHUNK).min(src.len());
-    while !src.is_char_boundary(at) {
-        at += 1;
-    }
-    let line_end = src[at..].find('\n').map_or(src.len(), |i| at + i);
-    if line_end >= src.len() {
-        return src.len();
-    }
-    resync(src, trivia, line_end, false)
-}
-
-/// The statement-wise pass over `from..to`: parse, lower and assemble one
-/// statement at a time; returns where it stopped (at or after `to`).
-fn recover(
-    src: &str,
-    trivia: &Trivia,
-    asm: &mut Assembler,
-    diags: &mut Vec<Diagnostic>,
-    from: usize,
-    to: usize,
-) -> usize {
-    let mut pos = trivia.skip(src, from);
-    while pos < to {
-        // A word that is no keyword where only keywords may stand: a misspelling.
-        if !asm.in_var_section() {
-            if let Some(tok) = unknown_word(src, pos) {
-                pos = misspelt(src, trivia, asm, diags, pos, tok);
-                pos = trivia.skip(src, pos);
-                continue;
-            }
-        }
-        let limit = statement_limit(src, trivia, pos, asm.in_var_section());
-        match FclParser::parse(Rule::statement, &src[pos..limit]) {
-            Ok(mut pairs) => {
-                let Some(p) = pairs.next() else { break };
-                let end = pos + p.as_span().end();
-                let mut lower = Lower::new(pos);
-                lower.walk(p, asm);
-                diags.append(&mut lower.diags);
-                pos = end.max(next_char(src, pos));
-            }
-            Err(_) if asm.in_var_section() && keyword_like(src, pos, asm).is_some() => {
-                let tok = unknown_word(src, pos).unwrap_or("");
-                pos = misspelt(src, trivia, asm, diags, pos, tok);
-            }
-            Err(e) => {
-                let cx = syntax::Context {
-                    src,
-                    trivia,
-                    base: pos,
-                    statements: asm.expected_here(),
-                };
-                let d = syntax::diagnose(&e, &cx);
-                let err_pos = d.span.start.max(pos);
-                diags.push(d);
-                let next =
-                    resync(src, trivia, err_pos, asm.in_var_section()).max(next_char(src, pos));
-                placeholder(src, pos, next, asm);
-                pos = next;
-            }
-        }
-        pos = trivia.skip(src, pos);
-    }
-    pos
-}
-
-/// The position just after the character at `pos`.
-fn next_char(src: &str, pos: usize) -> usize {
-    pos + src[pos..].chars().next().map_or(1, char::len_utf8)
-}
-
-/// The word at `pos` if it is an identifier but no keyword.
-fn unknown_word(src: &str, pos: usize) -> Option<&str> {
-    let tok = syntax::token_at(src, pos)?;
-    let word = tok.starts_with(|c: char| c.is_alphabetic() || c == '_');
-    let keyword = STARTERS
-        .iter()
-        .chain(["AND", "OR"].iter())
-        .any(|k| k.eq_ignore_ascii_case(tok));
-    (word && !keyword).then_some(tok)
-}
-
-/// The statement keyword the word at `pos` most likely misspells.
-fn keyword_like(src: &str, pos: usize, asm: &Assembler) -> Option<&'static str> {
-    let tok = unknown_word(src, pos)?;
-    let mut candidates: Vec<&'static str> = asm
-        .expected_here()
-        .iter()
-        .copied()
-        .filter(|k| !k.contains(' '))
-        .collect();
-    candidates.extend(STARTERS.iter().copied().filter(|k| *k != "OPTIONS"));
-    names::best(tok, &candidates)
-}
-
-/// Reports a misspelt keyword, then parses the statement as if it were spelt
-/// right (so that what it defines still exists); returns where to go on.
-fn misspelt(
-    src: &str,
-    trivia: &Trivia,
-    asm: &mut Assembler,
-    diags: &mut Vec<Diagnostic>,
-    pos: usize,
-    tok: &str,
-) -> usize {
-    let span = Span::new(pos, pos + tok.len());
-    let Some(kw) = keyword_like(src, pos, asm) else {
-        let expected = asm.expected_here();
-        let list = match expected {
-            [one] => one.to_string(),
-            [rest @ .., last] => format!("{} or {last}", rest.join(", ")),
-            [] => "a statement".to_string(),
-        };
-        diags.push(Diagnostic::error(
-            format!("expected {list}, found `{tok}`"),
-            span,
-        ));
-        return resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos));
-    };
-    diags.push(Diagnostic::error(
-        format!("unknown keyword `{tok}`; did you mean {kw}?"),
-        span,
-    ));
-    let width = kw.len().max(tok.len());
-    let Some(base) = (pos + tok.len()).checked_sub(width) else {
-        return resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos));
-    };
-    let limit = statement_limit(src, trivia, pos, asm.in_var_section());
-    let fixed = format!("{kw:<width$}{}", &src[pos + tok.len()..limit]);
-    match FclParser::parse(Rule::statement, &fixed) {
-        Ok(mut pairs) => {
-            let Some(p) = pairs.next() else {
-                return src.len();
-            };
-            let end = base + p.as_span().end();
-            let mut lower = Lower::new(base);
-            lower.walk(p, asm);
-            diags.append(&mut lower.diags);
-            end.max(pos + tok.len())
-        }
-        Err(_) => resync(src, trivia, pos, asm.in_var_section()).max(next_char(src, pos)),
-    }
-}
-
-/// Keeps the name a failed statement would have defined, so that its uses do not
-/// raise "undefined" errors as well.
-fn placeholder(src: &str, start: usize, end: usize, asm: &mut Assembler) {
-    let text = &src[start..end.min(src.len())];
-    let mut words = text.split(|c: char| !(c.is_alphanumeric() || c == '_'));
-    let Some(first) = words.next() else { return };
-    let span = Span::new(start, start + text.trim_end().len());
-    if first.eq_ignore_ascii_case("TERM") {
-        let Some(name) = words.find(|w| !w.is_empty()) else {
-            return;
-        };
-        if asm.in_term_section() {
-            asm.push(Stmt::Term {
-                term: Term {
-                    name: name.to_string(),
-                    span,
-                    mf: crate::model::Membership::Points(Vec::new()),
-                    height: 1.0,
-                },
-                poisoned: true,
-            });
-        }
-    } else if asm.in_var_section() && first.starts_with(|c: char| c.is_alphabetic() || c == '_') {
-        asm.poisoned.push(span);
-        asm.push(Stmt::VarDecl {
-            names: vec![(first.to_string(), Span::new(start, start + first.len()))],
-            ty: "REAL".to_string(),
-            span,
-        });
-    }
-}
-
-/// Words that start a statement when they begin a line.
-const STARTERS: &[&str] = &[
-    "FUNCTION_BLOCK",
-    "END_FUNCTION_BLOCK",
-    "VAR_INPUT",
-    "VAR_OUTPUT",
-    "VAR",
-    "END_VAR",
-    "FUZZIFY",
-    "END_FUZZIFY",
-    "DEFUZZIFY",
-    "END_DEFUZZIFY",
-    "RULEBLOCK",
-    "END_RULEBLOCK",
-    "OPTION",
-    "OPTIONS",
-    "TERM",
-    "RANGE",
-    "METHOD",
-    "DEFAULT",
-    "ACCU",
-    "ACT",
-    "ENABLED",
-    "LOCK",
-    "RULE",
-];
-
-/// Where the statement at `pos` must end at the latest: the next line that starts
-/// a statement (an OPTION body may hold anything, so it runs to the end). Parsing
-/// only up to there keeps the statement-wise pass linear in the file size.
-fn statement_limit(src: &str, trivia: &Trivia, pos: usize, in_var: bool) -> usize {
-    let first = syntax::token_at(src, pos).unwrap_or("");
-    if first.eq_ignore_ascii_case("OPTION") || first.eq_ignore_ascii_case("OPTIONS") {
-        return src.len();
-    }
-    let line_end = src[pos..].find('\n').map_or(src.len(), |i| pos + i);
-    if line_end >= src.len() {
-        return src.len();
-    }
-    let next = resync(src, trivia, line_end, in_var);
-    // `resync` lands on a token; the statement may use the whitespace before it.
-    next.max(line_end)
-}
-
-/// Where to try the next statement after an error at `from`: after a `;` later on
-/// the same line, else the first later line that starts with a statement.
-fn resync(src: &str, trivia: &Trivia, from: usize, in_var: bool) -> usize {
-    let line_end = src[from..].find('\n').map_or(src.len(), |i| from + i);
-    let mut i = from;
-    while let Some(k) = src[i..line_end].find(';') {
-        let after = i + k + 1;
-        if !trivia.in_comment(i + k) {
-            let p = trivia.skip(src, after);
-            if starts_statement(src, p, in_var) {
-                return p;
-            }
-        }
-        i = after;
-    }
-    let mut line_start = line_end + 1;
-    while line_start < src.len() {
-        let mut p = line_start;
-        if trivia.in_comment(p) {
-            let i = trivia.comments.partition_point(|c| c.span.start <= p);
-            p = trivia.comments[i - 1].span.end;
-        }
-        let p = trivia.skip(src, p);
-        if p >= src.len() {
-            return src.len();
-        }
-        if starts_statement(src, p, in_var) {
-            return p;
-        }
-        line_start = src[p..].find('\n').map_or(src.len(), |i| p + i + 1);
-    }
-    src.len()
-}
-
-fn starts_statement(src: &str, p: usize, in_var: bool) -> bool {
-    let Some(tok) = syntax::token_at(src, p) else {
-        return false;
-    };
-    let rest = src[p + tok.len()..].trim_start();
-    if STARTERS.iter().any(|k| k.eq_ignore_ascii_case(tok)) {
-        return true;
-    }
-    if tok.eq_ignore_ascii_case("AND") || tok.eq_ignore_ascii_case("OR") {
-        return rest.starts_with(':');
-    }
-    in_var
-        && tok.starts_with(|c: char| c.is_alphabetic() || c == '_')
-        && (rest.starts_with(':') || rest.starts_with(','))
 }
 
 #[cfg(test)]
@@ -618,7 +226,11 @@ mod tests {
     #[test]
     fn chunks_build_the_same_model_as_statements() {
         let src = big_file(800, &[]);
-        assert!(src.len() > 6 * CHUNK, "{} bytes", src.len());
+        assert!(
+            src.len() > 6 * crate::syntax::boundary::CHUNK,
+            "{} bytes",
+            src.len()
+        );
         all_passes_agree("big_file", &src);
         let a = parse_with(&src, Pass::Chunked).expect("valid");
         let b = parse_with(&src, Pass::Statementwise).expect("valid");

@@ -4,136 +4,21 @@
 //! still produced (marked `poisoned` where a value had to be made up) so that
 //! later statements and the validator see as much of the file as possible.
 
-use super::assemble::Assembler;
 use super::grammar::Rule as R;
-use super::names::{self, did_you_mean};
+use super::stmt::{make_rule, Stmt, StmtSink, MAX_DEPTH};
 use crate::diag::Diagnostic;
 use crate::model::{
-    Activation, Antecedent, BinOp, Conclusion, DefaultValue, DefuzzMethod, FnExpr, Hedge,
-    Membership, OptionBlock, Proposition, Rule, SNorm, Span, TNorm, Term, VarKind,
+    Antecedent, BinOp, Conclusion, DefaultValue, FnExpr, Hedge, Membership, OptionBlock,
+    Proposition, Rule, Span, Term, VarKind,
 };
+use crate::names::builtins::{FUNCTIONS, TYPES};
+use crate::names::operators::{self, Row};
+use crate::names::shapes::{self, ShapeKind};
+use crate::names::suggest::did_you_mean;
 use pest::iterators::Pair;
 
 type P<'i> = Pair<'i, R>;
-
-/// One lowered statement.
-#[derive(Debug)]
-pub(crate) enum Stmt {
-    FbBegin {
-        name: String,
-        span: Span,
-    },
-    FbEnd(Span),
-    VarBegin(VarKind, Span),
-    EndVar(Span),
-    FuzzifyBegin {
-        var: String,
-        var_span: Span,
-        span: Span,
-    },
-    EndFuzzify(Span),
-    DefuzzifyBegin {
-        var: String,
-        var_span: Span,
-        span: Span,
-    },
-    EndDefuzzify(Span),
-    RuleBlockBegin {
-        name: String,
-        span: Span,
-    },
-    EndRuleBlock(Span),
-    Options(OptionBlock),
-    VarDecl {
-        names: Vec<(String, Span)>,
-        ty: String,
-        span: Span,
-    },
-    Term {
-        term: Term,
-        poisoned: bool,
-    },
-    Range {
-        lo: f64,
-        hi: f64,
-        span: Span,
-    },
-    Method(Option<DefuzzMethod>, Span),
-    Default(DefaultValue, Span),
-    Accu(Option<SNorm>, Span),
-    Act(Option<Activation>, Span),
-    And(Option<TNorm>, Span),
-    Or(Option<SNorm>, Span),
-    Enabled(bool, Span),
-    Lock {
-        previous: bool,
-        range: bool,
-        span: Span,
-    },
-    Rule(Rule),
-}
-
-impl Stmt {
-    /// The keyword that starts the statement, for messages.
-    pub fn keyword(&self) -> &'static str {
-        match self {
-            Stmt::FbBegin { .. } => "FUNCTION_BLOCK",
-            Stmt::FbEnd(_) => "END_FUNCTION_BLOCK",
-            Stmt::VarBegin(VarKind::Input, _) => "VAR_INPUT",
-            Stmt::VarBegin(VarKind::Output, _) => "VAR_OUTPUT",
-            Stmt::VarBegin(VarKind::Local, _) => "VAR",
-            Stmt::EndVar(_) => "END_VAR",
-            Stmt::FuzzifyBegin { .. } => "FUZZIFY",
-            Stmt::EndFuzzify(_) => "END_FUZZIFY",
-            Stmt::DefuzzifyBegin { .. } => "DEFUZZIFY",
-            Stmt::EndDefuzzify(_) => "END_DEFUZZIFY",
-            Stmt::RuleBlockBegin { .. } => "RULEBLOCK",
-            Stmt::EndRuleBlock(_) => "END_RULEBLOCK",
-            Stmt::Options(_) => "OPTION",
-            Stmt::VarDecl { .. } => "a variable declaration",
-            Stmt::Term { .. } => "TERM",
-            Stmt::Range { .. } => "RANGE",
-            Stmt::Method(..) => "METHOD",
-            Stmt::Default(..) => "DEFAULT",
-            Stmt::Accu(..) => "ACCU",
-            Stmt::Act(..) => "ACT",
-            Stmt::And(..) => "AND",
-            Stmt::Or(..) => "OR",
-            Stmt::Enabled(..) => "ENABLED",
-            Stmt::Lock { .. } => "LOCK",
-            Stmt::Rule(_) => "RULE",
-        }
-    }
-
-    /// Where the statement is.
-    pub fn span(&self) -> Span {
-        match self {
-            Stmt::FbBegin { span, .. }
-            | Stmt::FuzzifyBegin { span, .. }
-            | Stmt::DefuzzifyBegin { span, .. }
-            | Stmt::RuleBlockBegin { span, .. }
-            | Stmt::VarDecl { span, .. }
-            | Stmt::Range { span, .. }
-            | Stmt::Lock { span, .. } => *span,
-            Stmt::FbEnd(s)
-            | Stmt::VarBegin(_, s)
-            | Stmt::EndVar(s)
-            | Stmt::EndFuzzify(s)
-            | Stmt::EndDefuzzify(s)
-            | Stmt::EndRuleBlock(s)
-            | Stmt::Method(_, s)
-            | Stmt::Default(_, s)
-            | Stmt::Accu(_, s)
-            | Stmt::Act(_, s)
-            | Stmt::And(_, s)
-            | Stmt::Or(_, s)
-            | Stmt::Enabled(_, s) => *s,
-            Stmt::Options(o) => o.span,
-            Stmt::Term { term, .. } => term.span,
-            Stmt::Rule(r) => r.span,
-        }
-    }
-}
+type Pairs<'i> = pest::iterators::Pairs<'i, R>;
 
 /// `[NOT] [hedges…] term [WITH w]` after `x IS`.
 struct IsPart {
@@ -154,10 +39,6 @@ pub(crate) struct Lower {
     /// Nesting of the recursive lowering calls in progress.
     calls: usize,
 }
-
-/// The deepest expression or condition tree the model accepts: deeper trees
-/// would make every recursive consumer (validation, engine, drop) risk the stack.
-pub(crate) const MAX_DEPTH: usize = 200;
 
 impl Lower {
     /// Lowers text that starts at byte `base` of the file.
@@ -200,7 +81,7 @@ impl Lower {
     }
 
     /// Lowers every statement under `p` (a whole `file`, a block, or one `statement`).
-    pub fn walk(&mut self, p: P, out: &mut Assembler) {
+    pub fn walk(&mut self, p: P, out: &mut impl StmtSink) {
         match p.as_rule() {
             R::file
             | R::function_block
@@ -225,7 +106,26 @@ impl Lower {
     fn statement(&mut self, p: P) -> Option<Stmt> {
         let span = self.span(&p);
         let rule = p.as_rule();
-        let mut inner = p.into_inner();
+        let inner = p.into_inner();
+        match rule {
+            R::var_decl => Some(self.var_decl(inner, span)),
+            R::term_def => Some(self.term(inner, span)),
+            R::rule_def => Some(Stmt::Rule(self.rule(inner, span))),
+            R::range_def
+            | R::method_def
+            | R::default_def
+            | R::accu_def
+            | R::act_def
+            | R::and_def
+            | R::or_def
+            | R::enabled_def
+            | R::lock_def => self.setting(rule, inner, span),
+            _ => self.block_edge(rule, inner, span),
+        }
+    }
+
+    /// A statement that opens or closes a block (or an OPTION block).
+    fn block_edge(&mut self, rule: R, mut inner: Pairs, span: Span) -> Option<Stmt> {
         Some(match rule {
             R::fb_begin => {
                 inner.next();
@@ -279,8 +179,13 @@ impl Lower {
                 let body = inner.next().map_or("", |b| b.as_str()).trim().to_string();
                 Stmt::Options(OptionBlock { body, span })
             }
-            R::var_decl => self.var_decl(inner, span),
-            R::term_def => self.term(inner, span),
+            _ => return None,
+        })
+    }
+
+    /// A `NAME : value;` or `NAME := value;` setting inside a block.
+    fn setting(&mut self, rule: R, inner: Pairs, span: Span) -> Option<Stmt> {
+        Some(match rule {
             R::range_def => {
                 let nums: Vec<f64> = inner
                     .filter(|c| c.as_rule() == R::number)
@@ -295,29 +200,38 @@ impl Lower {
             R::method_def => {
                 let n = nth_name(inner)?;
                 Stmt::Method(
-                    self.named(&n, names::METHODS, "defuzzification method"),
+                    self.named(&n, operators::METHODS, "defuzzification method"),
                     span,
                 )
             }
             R::default_def => Stmt::Default(self.default_value(inner), span),
             R::accu_def => {
                 let n = nth_name(inner)?;
-                Stmt::Accu(self.named(&n, names::SNORMS, "accumulation (S-norm)"), span)
+                Stmt::Accu(
+                    self.named(&n, operators::SNORMS, "accumulation (S-norm)"),
+                    span,
+                )
             }
             R::act_def => {
                 let n = nth_name(inner)?;
                 Stmt::Act(
-                    self.named(&n, names::ACTIVATIONS, "activation method"),
+                    self.named(&n, operators::ACTIVATIONS, "activation method"),
                     span,
                 )
             }
             R::and_def => {
                 let n = nth_name(inner)?;
-                Stmt::And(self.named(&n, names::TNORMS, "AND operator (T-norm)"), span)
+                Stmt::And(
+                    self.named(&n, operators::TNORMS, "AND operator (T-norm)"),
+                    span,
+                )
             }
             R::or_def => {
                 let n = nth_name(inner)?;
-                Stmt::Or(self.named(&n, names::SNORMS, "OR operator (S-norm)"), span)
+                Stmt::Or(
+                    self.named(&n, operators::SNORMS, "OR operator (S-norm)"),
+                    span,
+                )
             }
             R::enabled_def => {
                 let n = nth_name(inner)?;
@@ -358,19 +272,18 @@ impl Lower {
                     span,
                 }
             }
-            R::rule_def => Stmt::Rule(self.rule(inner, span)),
             _ => return None,
         })
     }
 
-    fn named<T: Copy>(&mut self, n: &P, table: &[(&'static str, T)], what: &str) -> Option<T> {
+    fn named<T: Copy>(&mut self, n: &P, table: &[Row<T>], what: &str) -> Option<T> {
         let word = n.as_str();
         if word.eq_ignore_ascii_case("NONE") {
             return None;
         }
-        let found = names::lookup(table, word);
+        let found = operators::lookup(table, word);
         if found.is_none() {
-            let all = names::names(table);
+            let all = operators::words(table);
             let hint = did_you_mean(word, &all);
             let msg = if hint.is_empty() {
                 format!(
@@ -398,8 +311,8 @@ impl Lower {
                 }
                 R::type_name => {
                     ty = c.as_str().to_ascii_uppercase();
-                    if !names::TYPES.contains(&ty.as_str()) {
-                        let hint = did_you_mean(c.as_str(), names::TYPES);
+                    if !TYPES.contains(&ty.as_str()) {
+                        let hint = did_you_mean(c.as_str(), TYPES);
                         let s = self.span(&c);
                         self.err(format!("unknown type `{}`{hint}", c.as_str()), s);
                     }
@@ -547,42 +460,46 @@ impl Lower {
             "Linear" => return Some((Membership::Linear(params), 1.0)),
             _ => {}
         }
-        let Some(shape) = names::shape(name) else {
-            let hint = did_you_mean(name, &names::all_shape_names());
+        let Some((row, spelling)) = shapes::lookup(name) else {
+            let hint = did_you_mean(name, &shapes::all_words());
             let mut d = Diagnostic::error(
                 format!("unknown membership function `{name}`{hint}"),
                 name_span,
             );
-            if let Some(s) = names::SHAPES
-                .iter()
-                .find(|s| s.fuzzylite && s.name.eq_ignore_ascii_case(name))
-            {
+            if let Some(s) = shapes::fuzzylite_ignoring_case(name) {
                 d = d.with_note(format!(
                     "fuzzylite names are case-sensitive: write `{}`",
-                    s.name
+                    s.word
                 ));
             }
             self.diags.push(d);
             return None;
         };
-        let with_height = shape.fuzzylite && shape.name != "Constant";
-        if n == shape.arity {
-            Some(((shape.build)(&params), 1.0))
-        } else if with_height && n == shape.arity + 1 {
-            Some(((shape.build)(&params[..shape.arity]), params[n - 1]))
+        let arity = row
+            .count
+            .expect("a shape written `NAME p1 p2 …` has a fixed count");
+        let fuzzylite = row.fuzzylite.is_some_and(|f| f.word == spelling.word);
+        let with_height = fuzzylite && row.kind != ShapeKind::Constant;
+        let build = |written: &[f64]| {
+            let mut p = [0.0; 4];
+            p[..arity].copy_from_slice(written);
+            let p = (spelling.to_model)(p);
+            Membership::from_params(row.kind, &p[..arity]).expect("the count is right")
+        };
+        if n == arity {
+            Some((build(&params), 1.0))
+        } else if with_height && n == arity + 1 {
+            Some((build(&params[..arity]), params[n - 1]))
         } else {
-            let a = shape.arity;
+            let (word, names) = (spelling.word, spelling.params);
             let msg = if with_height {
                 format!(
-                    "`{}` takes {a} parameters ({}) and an optional height, found {n}",
-                    shape.name, shape.params
+                    "`{word}` takes {arity} parameters ({names}) and an optional height, found {n}"
                 )
             } else {
                 format!(
-                    "`{}` takes {a} parameter{} ({}), found {n}",
-                    shape.name,
-                    plural(a),
-                    shape.params
+                    "`{word}` takes {arity} parameter{} ({names}), found {n}",
+                    plural(arity)
                 )
             };
             self.err(msg, name_span);
@@ -707,8 +624,8 @@ impl Lower {
             "fabs" => "abs",
             other => other,
         };
-        let Some(&(_, arity)) = names::FUNCTIONS.iter().find(|(n, _)| *n == lower) else {
-            let all: Vec<&str> = names::FUNCTIONS.iter().map(|(n, _)| *n).collect();
+        let Some(&(_, arity)) = FUNCTIONS.iter().find(|(n, _)| *n == lower) else {
+            let all: Vec<&str> = FUNCTIONS.iter().map(|(n, _)| *n).collect();
             let hint = did_you_mean(written, &all);
             let s = self.span(name);
             self.err(format!("unknown function `{written}`{hint}"), s);
@@ -916,9 +833,9 @@ impl Lower {
     }
 
     fn hedge(&mut self, w: &P) -> Option<Hedge> {
-        let found = names::lookup(names::HEDGES, w.as_str());
+        let found = operators::lookup(operators::HEDGES, w.as_str());
         if found.is_none() {
-            let all = names::names(names::HEDGES);
+            let all = operators::words(operators::HEDGES);
             let hint = did_you_mean(w.as_str(), &all);
             let msg = if hint.is_empty() {
                 format!(
@@ -933,35 +850,6 @@ impl Lower {
             self.err(msg, s);
         }
         found
-    }
-}
-
-/// A rule from its parts. A lone WITH after the last conclusion weighs the whole
-/// rule (jFuzzyLogic, fuzzylite); WITH after earlier conclusions makes every WITH
-/// per conclusion (IEC).
-pub(crate) fn make_rule(
-    label: Option<String>,
-    span: Span,
-    antecedent: Antecedent,
-    mut conclusions: Vec<Conclusion>,
-) -> Rule {
-    let mut weight = None;
-    let per_conclusion = conclusions
-        .iter()
-        .rev()
-        .skip(1)
-        .any(|k: &Conclusion| k.weight.is_some());
-    if !per_conclusion {
-        if let Some(last) = conclusions.last_mut() {
-            weight = last.weight.take();
-        }
-    }
-    Rule {
-        label,
-        span,
-        antecedent,
-        conclusions,
-        weight,
     }
 }
 

@@ -9,13 +9,13 @@
 //! and the lowering would (same tree, names, weights and spans). Anything else,
 //! every statement that is not such a rule and every rule the lowering would
 //! complain about, it declines (`None`), and the grammar reads that statement as
-//! before. Tests in `mod.rs` check that both ways give the same model, spans
+//! before. Tests in `parse/mod.rs` check that both ways give the same model, spans
 //! included, on the example corpora and on random rule text.
 
-use super::lower::{make_rule, MAX_DEPTH};
-use super::names;
+use super::stmt::{make_rule, MAX_DEPTH};
 use super::trivia::Trivia;
 use crate::model::{Antecedent, Conclusion, Hedge, Proposition, Rule, Span};
+use crate::names::operators;
 
 /// Words the reader never takes as a variable or term name: the grammar's
 /// reserved words, the hedges and `any` (the grammar gives some of them a meaning
@@ -322,7 +322,7 @@ impl Reader<'_> {
                 negated = true;
                 None
             } else {
-                match names::lookup(names::HEDGES, text) {
+                match operators::lookup(operators::HEDGES, text) {
                     Some(Hedge::Any) | None => {
                         // The term: a plain name.
                         self.pos = w.0;

@@ -1,10 +1,13 @@
 //! pest's "expected …" lists turned into sentences a user knows.
 
 use super::grammar::Rule as R;
-use super::names::did_you_mean;
+use super::tokens::{token_at, token_before};
 use super::trivia::Trivia;
-use crate::diag::{line_col, Diagnostic};
-use crate::model::Span;
+use crate::diag::Diagnostic;
+use crate::model::{Hedge, Span};
+use crate::names::operators::HEDGES;
+use crate::names::suggest::did_you_mean;
+use crate::span::line_col;
 use pest::error::{Error, ErrorVariant, InputLocation};
 
 /// What the parser was doing, for words pest cannot know.
@@ -17,6 +20,54 @@ pub(crate) struct Context<'a> {
     pub base: usize,
     /// The statement keywords valid at this point (expands pest's `statement`).
     pub statements: &'a [&'static str],
+}
+
+/// The tokens around the place where pest stopped.
+struct Site<'a> {
+    src: &'a str,
+    /// Where pest stopped (in the file).
+    pos: usize,
+    /// The token there, if any.
+    found: Option<&'a str>,
+    found_span: Span,
+    /// The token before, and where it ends.
+    prev: Option<&'a str>,
+    prev_end: usize,
+    prev_start: usize,
+    /// The token before that.
+    before_prev: Option<&'a str>,
+}
+
+impl<'a> Site<'a> {
+    fn new(cx: &Context<'a>, pos: usize) -> Self {
+        let src = cx.src;
+        let found = token_at(src, pos);
+        let prev_end = cx.trivia.token_end_before(src, pos);
+        let prev = token_before(src, prev_end);
+        let prev_start = prev_end - prev.map_or(0, str::len);
+        let before_prev = token_before(src, cx.trivia.token_end_before(src, prev_start));
+        Site {
+            src,
+            pos,
+            found,
+            found_span: Span::new(pos, pos + found.map_or(0, str::len)),
+            prev,
+            prev_end,
+            prev_start,
+            before_prev,
+        }
+    }
+
+    /// Whether the previous token follows `IS`, `NOT` or a hedge (so it was read as a term).
+    fn prev_after_is(&self) -> bool {
+        self.before_prev.is_some_and(|b| {
+            b.eq_ignore_ascii_case("IS") || b.eq_ignore_ascii_case("NOT") || is_hedge(b)
+        })
+    }
+
+    fn prev_span(&self) -> Span {
+        Span::new(self.prev_start, self.prev_end)
+    }
 }
 
 /// Turns a pest error into one diagnostic.
@@ -36,137 +87,197 @@ pub(crate) fn diagnose(err: &Error<R>, cx: &Context) -> Diagnostic {
             );
         }
     };
-    let src = cx.src;
-    let found = token_at(src, pos);
-    let prev_end = cx.trivia.token_end_before(src, pos);
-    let prev = token_before(src, prev_end);
-    let prev_upper = prev.map(|p| p.to_ascii_uppercase());
-    let prev_kw = prev_upper.as_deref().unwrap_or("");
-
-    let found_span = Span::new(pos, pos + found.map_or(0, str::len));
-    // A missing piece at the end of a line belongs right after the previous token.
-    let at = match prev {
-        Some(_) if line_col(src, prev_end).0 < line_col(src, pos).0 => {
-            Span::new(prev_end, prev_end)
+    let site = Site::new(cx, pos);
+    if let Some(tok) = site.found {
+        let known = bad_number(&site, tok, &positives)
+            .or_else(|| misplaced_word(&site, tok, &positives, cx))
+            .or_else(|| {
+                (tok == "=" && positives.contains(&R::assign)).then(|| {
+                    Diagnostic::error(
+                        format!("expected `:=` after {}, found `=`", show(site.prev)),
+                        site.found_span,
+                    )
+                })
+            });
+        if let Some(d) = known {
+            return d;
         }
-        _ => found_span,
-    };
+    }
+    expected_instead(&site, &positives, cx)
+}
 
+/// `1.2.3`, `5x` or `0,5` where a number should be.
+fn bad_number(site: &Site, tok: &str, positives: &[R]) -> Option<Diagnostic> {
     let wants_number = positives.iter().any(|r| {
         matches!(
             r,
             R::number | R::param | R::fn_number | R::singleton | R::default_value
         )
     });
-    if let Some(tok) = found {
-        let numeric_start = tok
-            .trim_start_matches(['+', '-'])
-            .starts_with(|c: char| c.is_ascii_digit() || c == '.');
-        if wants_number && numeric_start && tok.parse::<f64>().is_err() {
-            return Diagnostic::error(format!("bad number `{tok}`"), found_span);
+    if !wants_number {
+        return None;
+    }
+    let numeric_start = tok
+        .trim_start_matches(['+', '-'])
+        .starts_with(|c: char| c.is_ascii_digit() || c == '.');
+    if numeric_start && tok.parse::<f64>().is_err() {
+        return Some(Diagnostic::error(
+            format!("bad number `{tok}`"),
+            site.found_span,
+        ));
+    }
+    if tok == "," && site.prev.is_some_and(|p| p.parse::<f64>().is_ok()) {
+        let (src, pos) = (site.src, site.pos);
+        let after = token_at(src, pos + 1).unwrap_or("");
+        if after.starts_with(|c: char| c.is_ascii_digit()) {
+            let start = site.prev_start;
+            let text = &src[start..pos + 1 + after.len()];
+            return Some(Diagnostic::error(
+                format!("bad number `{text}`: the decimal separator is `.`"),
+                Span::new(start, pos + 1 + after.len()),
+            ));
         }
-        if tok == "," && wants_number && prev.is_some_and(|p| p.parse::<f64>().is_ok()) {
-            let after = token_at(src, pos + 1).unwrap_or("");
-            if after.starts_with(|c: char| c.is_ascii_digit()) {
-                let start = prev_end - prev.map_or(0, str::len);
-                let text = &src[start..pos + 1 + after.len()];
+    }
+    None
+}
+
+/// A word in a rule where another kind of word belongs: a missing separator, a
+/// keyword taken as a name, a word that is no hedge.
+fn misplaced_word(site: &Site, tok: &str, positives: &[R], cx: &Context) -> Option<Diagnostic> {
+    let prev = site.prev;
+    // `… IS a b IS c`: the second word starts a new proposition, so a separator is missing.
+    if tok.eq_ignore_ascii_case("IS") && prev.is_some_and(is_word) {
+        let sep = if positives.contains(&R::k_then) {
+            Some("AND, OR or THEN")
+        } else if positives.contains(&R::conclusion_sep) {
+            Some("`,` or AND")
+        } else if positives.contains(&R::k_or) {
+            Some("AND or OR")
+        } else {
+            None
+        };
+        if let Some(sep) = sep {
+            return Some(Diagnostic::error(
+                format!("expected {sep} before `{}`", prev.unwrap_or("")),
+                site.prev_span(),
+            ));
+        }
+    }
+    let after_is = site.prev_after_is();
+    let rule_word = |p: &&str| RULE_WORDS.iter().any(|k| k.eq_ignore_ascii_case(p));
+    // `x IS OR …`: a keyword where the term should be (it was taken as the term).
+    if let Some(p) = prev.filter(|p| after_is && rule_word(p)) {
+        return Some(Diagnostic::error(
+            format!(
+                "expected a term name after {}, found `{p}`",
+                show(site.before_prev)
+            ),
+            site.prev_span(),
+        ));
+    }
+    // `THEN IS b`: a keyword where a variable should be (it was taken as the name).
+    if let Some(p) = prev.filter(|p| positives.contains(&R::k_is) && rule_word(p)) {
+        return Some(Diagnostic::error(
+            format!(
+                "expected a variable name after {}, found {}",
+                show(site.before_prev),
+                show(Some(p))
+            ),
+            site.prev_span(),
+        ));
+    }
+    let after_term = positives.contains(&R::k_then) || positives.contains(&R::conclusion_sep);
+    if !(after_term
+        && is_word(tok)
+        && !is_keyword(tok)
+        && prev.is_some_and(|p| is_word(p) && !is_keyword(p)))
+    {
+        return None;
+    }
+    let next_pos = cx.trivia.skip(site.src, site.pos + tok.len());
+    if token_at(site.src, next_pos).is_some_and(|n| n.eq_ignore_ascii_case("IS")) {
+        // `… IS a  b IS c`: `b` starts the next proposition; a separator is missing.
+        let sep = if positives.contains(&R::k_then) {
+            "AND, OR or THEN"
+        } else {
+            "`,` or AND"
+        };
+        return Some(Diagnostic::error(
+            format!("expected {sep} before `{tok}`"),
+            site.found_span,
+        ));
+    }
+    // `x IS quite tasty`: a word between IS and the term that is no hedge.
+    after_is.then(|| {
+        Diagnostic::error(
+            format!(
+                "`{}` is not a hedge: only not, very, somewhat, extremely, seldom or any \
+                 may stand between IS and the term",
+                prev.unwrap_or("")
+            ),
+            site.prev_span(),
+        )
+    })
+}
+
+/// `expected … after …, found …` from pest's list of what would have fitted, or
+/// `unknown keyword` when the word found is close to one of them.
+fn expected_instead(site: &Site, positives: &[R], cx: &Context) -> Diagnostic {
+    let (src, prev) = (site.src, site.prev);
+    let prev_upper = prev.map(|p| p.to_ascii_uppercase());
+    let prev_kw = prev_upper.as_deref().unwrap_or("");
+    let (keywords, phrases) = expected_words(positives, prev, prev_kw, cx);
+
+    // An unknown word where only keywords fit: most likely a misspelt keyword.
+    if let Some(tok) = site.found {
+        if phrases.is_empty() && !keywords.is_empty() && is_word(tok) {
+            let hint = did_you_mean(tok, &keywords);
+            if !hint.is_empty() {
                 return Diagnostic::error(
-                    format!("bad number `{text}`: the decimal separator is `.`"),
-                    Span::new(start, pos + 1 + after.len()),
+                    format!("unknown keyword `{tok}`{}", hint.replace('`', "")),
+                    site.found_span,
                 );
             }
-        }
-        // `… IS a b IS c`: the second word starts a new proposition, so a separator is missing.
-        if tok.eq_ignore_ascii_case("IS") && prev.is_some_and(is_word) {
-            let sep = if positives.contains(&R::k_then) {
-                Some("AND, OR or THEN")
-            } else if positives.contains(&R::conclusion_sep) {
-                Some("`,` or AND")
-            } else if positives.contains(&R::k_or) {
-                Some("AND or OR")
-            } else {
-                None
-            };
-            if let Some(sep) = sep {
-                let start = prev_end - prev.map_or(0, str::len);
-                return Diagnostic::error(
-                    format!("expected {sep} before `{}`", prev.unwrap_or("")),
-                    Span::new(start, prev_end),
-                );
-            }
-        }
-        let prev_start = prev_end - prev.map_or(0, str::len);
-        let before_prev = token_before(src, cx.trivia.token_end_before(src, prev_start));
-        let after_is = before_prev.is_some_and(|b| {
-            b.eq_ignore_ascii_case("IS") || b.eq_ignore_ascii_case("NOT") || is_hedge(b)
-        });
-        // `x IS OR …`: a keyword where the term should be (it was taken as the term).
-        if let Some(p) =
-            prev.filter(|p| after_is && RULE_WORDS.iter().any(|k| k.eq_ignore_ascii_case(p)))
-        {
-            return Diagnostic::error(
-                format!(
-                    "expected a term name after {}, found `{p}`",
-                    show(before_prev)
-                ),
-                Span::new(prev_start, prev_end),
-            );
-        }
-        // `THEN IS b`: a keyword where a variable should be (it was taken as the name).
-        if let Some(p) = prev.filter(|p| {
-            positives.contains(&R::k_is) && RULE_WORDS.iter().any(|k| k.eq_ignore_ascii_case(p))
-        }) {
-            return Diagnostic::error(
-                format!(
-                    "expected a variable name after {}, found {}",
-                    show(before_prev),
-                    show(Some(p))
-                ),
-                Span::new(prev_start, prev_end),
-            );
-        }
-        let after_term = positives.contains(&R::k_then) || positives.contains(&R::conclusion_sep);
-        if after_term
-            && is_word(tok)
-            && !is_keyword(tok)
-            && prev.is_some_and(|p| is_word(p) && !is_keyword(p))
-        {
-            let next_pos = cx.trivia.skip(src, pos + tok.len());
-            if token_at(src, next_pos).is_some_and(|n| n.eq_ignore_ascii_case("IS")) {
-                // `… IS a  b IS c`: `b` starts the next proposition; a separator is missing.
-                let sep = if positives.contains(&R::k_then) {
-                    "AND, OR or THEN"
-                } else {
-                    "`,` or AND"
-                };
-                return Diagnostic::error(format!("expected {sep} before `{tok}`"), found_span);
-            }
-            if after_is {
-                // `x IS quite tasty`: a word between IS and the term that is no hedge.
-                return Diagnostic::error(
-                    format!(
-                        "`{}` is not a hedge: only not, very, somewhat, extremely, seldom or any \
-                         may stand between IS and the term",
-                        prev.unwrap_or("")
-                    ),
-                    Span::new(prev_start, prev_end),
-                );
-            }
-        }
-        if tok == "=" && positives.contains(&R::assign) {
-            return Diagnostic::error(
-                format!("expected `:=` after {}, found `=`", show(prev)),
-                found_span,
-            );
         }
     }
 
+    let mut all: Vec<String> = phrases;
+    all.extend(keywords.iter().map(|k| k.to_string()));
+    let expected = join_or(&all);
+    let found_text = match site.found {
+        Some(t) => format!("`{t}`"),
+        None => "the end of the file".to_string(),
+    };
+    let msg = match prev {
+        Some(_) => format!(
+            "expected {expected} after {}, found {found_text}",
+            show(prev)
+        ),
+        None => format!("expected {expected}, found {found_text}"),
+    };
+    // A missing piece at the end of a line belongs right after the previous token.
+    let at = match prev {
+        Some(_) if line_col(src, site.prev_end).0 < line_col(src, site.pos).0 => {
+            Span::new(site.prev_end, site.prev_end)
+        }
+        _ => site.found_span,
+    };
+    Diagnostic::error(msg, at)
+}
+
+/// The keywords and the phrases pest's `positives` stand for, without repeats.
+fn expected_words(
+    positives: &[R],
+    prev: Option<&str>,
+    prev_kw: &str,
+    cx: &Context,
+) -> (Vec<&'static str>, Vec<String>) {
     let mut keywords: Vec<&'static str> = Vec::new();
     let mut phrases: Vec<String> = Vec::new();
     // After a complete `x IS t`, pest also offers more words (hedges before a
     // term); they are never what the user missed.
     let continues = prev.is_some_and(|p| is_word(p) && !KEYWORDS.contains(&prev_kw));
-    for r in &positives {
+    for r in positives {
         // `x IS NOT t`: NOT is optional there; the missing piece is the term.
         if matches!(r, R::k_not | R::hedge) && positives.contains(&R::term_ident) {
             continue;
@@ -190,35 +301,7 @@ pub(crate) fn diagnose(err: &Error<R>, cx: &Context) -> Diagnostic {
         new
     });
     phrases.dedup();
-
-    // An unknown word where only keywords fit: most likely a misspelt keyword.
-    if let Some(tok) = found {
-        if phrases.is_empty() && !keywords.is_empty() && is_word(tok) {
-            let hint = did_you_mean(tok, &keywords);
-            if !hint.is_empty() {
-                return Diagnostic::error(
-                    format!("unknown keyword `{tok}`{}", hint.replace('`', "")),
-                    found_span,
-                );
-            }
-        }
-    }
-
-    let mut all: Vec<String> = phrases;
-    all.extend(keywords.iter().map(|k| k.to_string()));
-    let expected = join_or(&all);
-    let found_text = match found {
-        Some(t) => format!("`{t}`"),
-        None => "the end of the file".to_string(),
-    };
-    let msg = match prev {
-        Some(_) => format!(
-            "expected {expected} after {}, found {found_text}",
-            show(prev)
-        ),
-        None => format!("expected {expected}, found {found_text}"),
-    };
-    Diagnostic::error(msg, at)
+    (keywords, phrases)
 }
 
 enum Phrase {
@@ -348,9 +431,12 @@ const RULE_WORDS: &[&str] = &[
     "END_RULEBLOCK",
 ];
 
+/// A hedge other than `not` and `any` (which read as keyword and term there).
 fn is_hedge(t: &str) -> bool {
-    ["very", "somewhat", "extremely", "seldom"]
+    HEDGES
         .iter()
+        .filter(|h| !matches!(h.value, Hedge::Not | Hedge::Any))
+        .flat_map(|h| h.words)
         .any(|h| h.eq_ignore_ascii_case(t))
 }
 
@@ -401,78 +487,5 @@ fn show(prev: Option<&str>) -> String {
         Some(p) if KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(p)) => p.to_ascii_uppercase(),
         Some(p) => format!("`{p}`"),
         None => String::new(),
-    }
-}
-
-/// The token starting at `pos`: a word or number, `:=`, `..`, or one character.
-pub(crate) fn token_at(src: &str, pos: usize) -> Option<&str> {
-    let rest = src.get(pos..)?;
-    let first = rest.chars().next()?;
-    let numberish = |c: char| c.is_alphanumeric() || matches!(c, '_' | '.' | '+' | '-');
-    let len = if first.is_alphabetic() || first == '_' {
-        rest.find(|c: char| !(c.is_alphanumeric() || c == '_'))
-            .unwrap_or(rest.len())
-    } else if first.is_ascii_digit()
-        || (matches!(first, '.' | '+' | '-') && rest[1..].starts_with(|c: char| c.is_ascii_digit()))
-    {
-        // A number-like run (so that `1.2.3` or `5x` shows whole), but `0..10` stops at `..`.
-        let mut end = first.len_utf8();
-        let mut last = first;
-        for c in rest[end..].chars() {
-            if !numberish(c)
-                || (c == '.' && rest[end + 1..].starts_with('.'))
-                || (matches!(c, '+' | '-') && !matches!(last, 'e' | 'E'))
-            {
-                break;
-            }
-            end += c.len_utf8();
-            last = c;
-        }
-        end
-    } else if rest.starts_with(":=") || rest.starts_with("..") {
-        2
-    } else {
-        first.len_utf8()
-    };
-    Some(&rest[..len])
-}
-
-/// The token that ends at `end`.
-fn token_before(src: &str, end: usize) -> Option<&str> {
-    if end == 0 {
-        return None;
-    }
-    let before = &src[..end];
-    let word_start = before
-        .char_indices()
-        .rev()
-        .find(|&(_, c)| !(c.is_alphanumeric() || c == '_' || c == '.'))
-        .map_or(0, |(i, c)| i + c.len_utf8());
-    if word_start < end {
-        // `0..10`: the previous token of `)` search stays a number; trim a leading `..`.
-        let w = &before[word_start..];
-        return Some(w.trim_start_matches('.'));
-    }
-    if before.ends_with(":=") || before.ends_with("..") {
-        return Some(&before[end - 2..]);
-    }
-    let c = before.chars().next_back()?;
-    Some(&before[end - c.len_utf8()..])
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn tokens() {
-        assert_eq!(token_at("1.2.3 x", 0), Some("1.2.3"));
-        assert_eq!(token_at("0..10", 0), Some("0"));
-        assert_eq!(token_at(":= 3", 0), Some(":="));
-        assert_eq!(token_at("1e-3;", 0), Some("1e-3"));
-        assert_eq!(token_at("abc_1;", 0), Some("abc_1"));
-        assert_eq!(token_at("", 0), None);
-        assert_eq!(token_before("x IS", 4), Some("IS"));
-        assert_eq!(token_before("a :=", 4), Some(":="));
     }
 }

@@ -2,7 +2,7 @@
 
 #![allow(missing_docs)]
 
-/// The FCL grammar (see `src/fcl.pest`).
+/// The FCL grammar (see `src/syntax/fcl.pest`).
 #[derive(pest_derive::Parser)]
-#[grammar = "fcl.pest"]
+#[grammar = "syntax/fcl.pest"]
 pub struct FclParser;

@@ -1,0 +1,558 @@
+//! The membership shapes: one [`ShapeRow`] per [`Membership`] variant, with its
+//! words in each dialect and its parameters.
+//!
+//! The model's parameter order is fuzzylite 6's (`Bell center width slope`); a
+//! jFuzzyLogic spelling that orders or scales its parameters differently says
+//! how to map them ([`Spelling::to_model`]).
+
+use crate::model::Membership;
+
+/// Which [`Membership`] variant a term has, without its parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[allow(missing_docs)]
+pub enum ShapeKind {
+    Points,
+    Singleton,
+    Singletons,
+    Triangle,
+    Trapezoid,
+    Rectangle,
+    Gaussian,
+    GaussianProduct,
+    Bell,
+    Cosine,
+    Ramp,
+    Sigmoid,
+    SigmoidDifference,
+    SigmoidProduct,
+    SShape,
+    ZShape,
+    PiShape,
+    Concave,
+    Spike,
+    Binary,
+    Discrete,
+    Constant,
+    Linear,
+    Function,
+}
+
+/// How one dialect writes a shape: `WORD p1 p2 …`.
+#[derive(Debug, Clone, Copy)]
+pub struct Spelling {
+    /// The word (fuzzylite's are case-sensitive, jFuzzyLogic's are not).
+    pub word: &'static str,
+    /// The parameter names in written order, for messages.
+    pub params: &'static str,
+    /// The written parameters in model order (the identity for most spellings).
+    pub to_model: fn([f64; 4]) -> [f64; 4],
+}
+
+/// One membership shape.
+#[derive(Debug, Clone, Copy)]
+pub struct ShapeRow {
+    /// The model variant.
+    pub kind: ShapeKind,
+    /// The model's parameter names, in [`Membership::params`] order (empty when
+    /// the list has any length).
+    pub params: &'static [&'static str],
+    /// The number of parameters; `None` when the list has any length.
+    pub count: Option<usize>,
+    /// The IEC / jFuzzyLogic spelling, if any (a point list and a singleton have
+    /// a syntax of their own instead).
+    pub jfuzzylogic: Option<Spelling>,
+    /// The fuzzylite 6 spelling, if any.
+    pub fuzzylite: Option<Spelling>,
+}
+
+fn same(p: [f64; 4]) -> [f64; 4] {
+    p
+}
+
+const fn spelled(word: &'static str, params: &'static str) -> Option<Spelling> {
+    Some(Spelling {
+        word,
+        params,
+        to_model: same,
+    })
+}
+
+const fn shape(
+    kind: ShapeKind,
+    params: &'static [&'static str],
+    jfuzzylogic: Option<Spelling>,
+    fuzzylite: Option<Spelling>,
+) -> ShapeRow {
+    ShapeRow {
+        kind,
+        params,
+        count: Some(params.len()),
+        jfuzzylogic,
+        fuzzylite,
+    }
+}
+
+const fn variadic(
+    kind: ShapeKind,
+    jfuzzylogic: Option<Spelling>,
+    fuzzylite: Option<Spelling>,
+) -> ShapeRow {
+    ShapeRow {
+        kind,
+        params: &[],
+        count: None,
+        jfuzzylogic,
+        fuzzylite,
+    }
+}
+
+use ShapeKind as K;
+
+/// Every shape, in fuzzylite's order; the suggestions list the jFuzzyLogic words
+/// first, in this order too.
+pub const SHAPES: &[ShapeRow] = &[
+    variadic(K::Points, None, None),
+    shape(K::Singleton, &["x"], None, None),
+    variadic(K::Singletons, spelled("SINGLETONS", ""), None),
+    shape(
+        K::Triangle,
+        &["a", "b", "c"],
+        spelled("TRIAN", "a b c"),
+        spelled("Triangle", "a b c"),
+    ),
+    shape(
+        K::Trapezoid,
+        &["a", "b", "c", "d"],
+        spelled("TRAPE", "a b c d"),
+        spelled("Trapezoid", "a b c d"),
+    ),
+    shape(
+        K::Rectangle,
+        &["start", "end"],
+        None,
+        spelled("Rectangle", "start end"),
+    ),
+    shape(
+        K::Gaussian,
+        &["mean", "sigma"],
+        spelled("GAUSS", "mean sigma"),
+        spelled("Gaussian", "mean sigma"),
+    ),
+    shape(
+        K::GaussianProduct,
+        &["mean_a", "sigma_a", "mean_b", "sigma_b"],
+        spelled("GAUSS2", "mean1 sigma1 mean2 sigma2"),
+        spelled("GaussianProduct", "meanA sigmaA meanB sigmaB"),
+    ),
+    // jFuzzyLogic MembershipFunctionGenBell(a, b, mean): width a, slope b, centre mean.
+    shape(
+        K::Bell,
+        &["center", "width", "slope"],
+        Some(Spelling {
+            word: "GBELL",
+            params: "width slope center",
+            to_model: |[w, s, c, _]| [c, w, s, 0.0],
+        }),
+        spelled("Bell", "center width slope"),
+    ),
+    // jFuzzyLogic COSINE net_max offset: (cos(π (x - offset) / net_max) + 1) / 2 on
+    // offset ± net_max, i.e. fuzzylite's Cosine with width 2·net_max.
+    shape(
+        K::Cosine,
+        &["center", "width"],
+        Some(Spelling {
+            word: "COSINE",
+            params: "half-width center",
+            to_model: |[h, c, _, _]| [c, 2.0 * h, 0.0, 0.0],
+        }),
+        spelled("Cosine", "center width"),
+    ),
+    shape(
+        K::Ramp,
+        &["start", "end"],
+        None,
+        spelled("Ramp", "start end"),
+    ),
+    // jFuzzyLogic SIGM gain t0: 1 / (1 + exp(-gain (x - t0))).
+    shape(
+        K::Sigmoid,
+        &["inflection", "slope"],
+        Some(Spelling {
+            word: "SIGM",
+            params: "gain center",
+            to_model: |[g, c, _, _]| [c, g, 0.0, 0.0],
+        }),
+        spelled("Sigmoid", "inflection slope"),
+    ),
+    // jFuzzyLogic DSIGM a1 c1 a2 c2: sig(a1, c1) - sig(a2, c2).
+    shape(
+        K::SigmoidDifference,
+        &["left", "rising", "falling", "right"],
+        Some(Spelling {
+            word: "DSIGM",
+            params: "gain1 center1 gain2 center2",
+            to_model: |[g1, c1, g2, c2]| [c1, g1, g2, c2],
+        }),
+        spelled("SigmoidDifference", "left rising falling right"),
+    ),
+    shape(
+        K::SigmoidProduct,
+        &["left", "rising", "falling", "right"],
+        None,
+        spelled("SigmoidProduct", "left rising falling right"),
+    ),
+    shape(
+        K::SShape,
+        &["start", "end"],
+        None,
+        spelled("SShape", "start end"),
+    ),
+    shape(
+        K::ZShape,
+        &["start", "end"],
+        None,
+        spelled("ZShape", "start end"),
+    ),
+    shape(
+        K::PiShape,
+        &["a", "b", "c", "d"],
+        None,
+        spelled("PiShape", "bottomLeft topLeft topRight bottomRight"),
+    ),
+    shape(
+        K::Concave,
+        &["inflection", "end"],
+        None,
+        spelled("Concave", "inflection end"),
+    ),
+    shape(
+        K::Spike,
+        &["center", "width"],
+        None,
+        spelled("Spike", "center width"),
+    ),
+    shape(
+        K::Binary,
+        &["start", "direction"],
+        None,
+        spelled("Binary", "start direction"),
+    ),
+    shape(K::Constant, &["value"], None, spelled("Constant", "value")),
+    variadic(K::Discrete, None, spelled("Discrete", "x1 y1 x2 y2 …")),
+    variadic(K::Linear, None, spelled("Linear", "c1 c2 … constant")),
+    variadic(
+        K::Function,
+        spelled("FUNCTION", ""),
+        spelled("Function", ""),
+    ),
+];
+
+/// The row of `kind`.
+pub fn row(kind: ShapeKind) -> &'static ShapeRow {
+    SHAPES
+        .iter()
+        .find(|r| r.kind == kind)
+        .expect("every shape has a row")
+}
+
+/// A fixed-length shape written `NAME p1 p2 …`: fuzzylite words exactly, then
+/// jFuzzyLogic words case-insensitively. Returns the row and the spelling found.
+pub fn lookup(name: &str) -> Option<(&'static ShapeRow, &'static Spelling)> {
+    let fixed = || SHAPES.iter().filter(|r| r.count.is_some());
+    fixed()
+        .find_map(|r| Some((r, r.fuzzylite.as_ref().filter(|s| s.word == name)?)))
+        .or_else(|| {
+            fixed().find_map(|r| {
+                Some((
+                    r,
+                    r.jfuzzylogic
+                        .as_ref()
+                        .filter(|s| s.word.eq_ignore_ascii_case(name))?,
+                ))
+            })
+        })
+}
+
+/// The fuzzylite spelling that matches `name` ignoring case (for the hint that
+/// fuzzylite names are case-sensitive).
+pub fn fuzzylite_ignoring_case(name: &str) -> Option<&'static Spelling> {
+    SHAPES
+        .iter()
+        .filter(|r| r.count.is_some())
+        .filter_map(|r| r.fuzzylite.as_ref())
+        .find(|s| s.word.eq_ignore_ascii_case(name))
+}
+
+/// Every shape word, for suggestions: the jFuzzyLogic words (fixed-length shapes,
+/// then the others), then the fuzzylite words in the same way.
+pub fn all_words() -> Vec<&'static str> {
+    let mut v = Vec::new();
+    for dialect in [|r: &ShapeRow| r.jfuzzylogic, |r: &ShapeRow| r.fuzzylite] {
+        for fixed in [true, false] {
+            v.extend(
+                SHAPES
+                    .iter()
+                    .filter(|r| r.count.is_some() == fixed)
+                    .filter_map(|r| dialect(r).map(|s| s.word)),
+            );
+        }
+    }
+    v
+}
+
+impl Membership {
+    /// The variant, without its parameters.
+    pub fn kind(&self) -> ShapeKind {
+        use Membership as M;
+        match self {
+            M::Points(_) => K::Points,
+            M::Singleton(_) => K::Singleton,
+            M::Singletons(_) => K::Singletons,
+            M::Triangle { .. } => K::Triangle,
+            M::Trapezoid { .. } => K::Trapezoid,
+            M::Rectangle { .. } => K::Rectangle,
+            M::Gaussian { .. } => K::Gaussian,
+            M::GaussianProduct { .. } => K::GaussianProduct,
+            M::Bell { .. } => K::Bell,
+            M::Cosine { .. } => K::Cosine,
+            M::Ramp { .. } => K::Ramp,
+            M::Sigmoid { .. } => K::Sigmoid,
+            M::SigmoidDifference { .. } => K::SigmoidDifference,
+            M::SigmoidProduct { .. } => K::SigmoidProduct,
+            M::SShape { .. } => K::SShape,
+            M::ZShape { .. } => K::ZShape,
+            M::PiShape { .. } => K::PiShape,
+            M::Concave { .. } => K::Concave,
+            M::Spike { .. } => K::Spike,
+            M::Binary { .. } => K::Binary,
+            M::Discrete(_) => K::Discrete,
+            M::Constant(_) => K::Constant,
+            M::Linear(_) => K::Linear,
+            M::Function { .. } => K::Function,
+        }
+    }
+
+    /// The numbers of the shape in model order (the order of [`ShapeRow::params`]):
+    /// point lists flattened to `x1 y1 x2 y2 …`, a `Linear`'s coefficients, none
+    /// for a `Function`.
+    pub fn params(&self) -> Vec<f64> {
+        use Membership as M;
+        let pairs = |p: &[(f64, f64)]| p.iter().flat_map(|&(x, y)| [x, y]).collect();
+        match *self {
+            M::Points(ref p) | M::Singletons(ref p) | M::Discrete(ref p) => pairs(p),
+            M::Singleton(x) | M::Constant(x) => vec![x],
+            M::Triangle { a, b, c } => vec![a, b, c],
+            M::Trapezoid { a, b, c, d } | M::PiShape { a, b, c, d } => vec![a, b, c, d],
+            M::Rectangle { start, end }
+            | M::Ramp { start, end }
+            | M::SShape { start, end }
+            | M::ZShape { start, end } => vec![start, end],
+            M::Gaussian { mean, sigma } => vec![mean, sigma],
+            M::GaussianProduct {
+                mean_a,
+                sigma_a,
+                mean_b,
+                sigma_b,
+            } => vec![mean_a, sigma_a, mean_b, sigma_b],
+            M::Bell {
+                center,
+                width,
+                slope,
+            } => vec![center, width, slope],
+            M::Cosine { center, width } | M::Spike { center, width } => vec![center, width],
+            M::Sigmoid { inflection, slope } => vec![inflection, slope],
+            M::SigmoidDifference {
+                left,
+                rising,
+                falling,
+                right,
+            }
+            | M::SigmoidProduct {
+                left,
+                rising,
+                falling,
+                right,
+            } => vec![left, rising, falling, right],
+            M::Concave { inflection, end } => vec![inflection, end],
+            M::Binary { start, direction } => vec![start, direction],
+            M::Linear(ref c) => c.clone(),
+            M::Function { .. } => Vec::new(),
+        }
+    }
+
+    /// The membership function of `kind` with the numbers `p` in model order (the
+    /// inverse of [`Membership::params`]). `None` for a `Function` (it needs its
+    /// text), a wrong count, or an odd count for a point list.
+    pub fn from_params(kind: ShapeKind, p: &[f64]) -> Option<Membership> {
+        use Membership as M;
+        let pairs =
+            || (p.len() % 2 == 0).then(|| p.chunks_exact(2).map(|c| (c[0], c[1])).collect());
+        match kind {
+            K::Points => return pairs().map(M::Points),
+            K::Singletons => return pairs().map(M::Singletons),
+            K::Discrete => return pairs().map(M::Discrete),
+            K::Linear => return Some(M::Linear(p.to_vec())),
+            K::Function => return None,
+            _ => {}
+        }
+        if Some(p.len()) != row(kind).count {
+            return None;
+        }
+        Some(match kind {
+            K::Singleton => M::Singleton(p[0]),
+            K::Constant => M::Constant(p[0]),
+            K::Triangle => M::Triangle {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+            },
+            K::Trapezoid => M::Trapezoid {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            },
+            K::PiShape => M::PiShape {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            },
+            K::Rectangle => M::Rectangle {
+                start: p[0],
+                end: p[1],
+            },
+            K::Ramp => M::Ramp {
+                start: p[0],
+                end: p[1],
+            },
+            K::SShape => M::SShape {
+                start: p[0],
+                end: p[1],
+            },
+            K::ZShape => M::ZShape {
+                start: p[0],
+                end: p[1],
+            },
+            K::Gaussian => M::Gaussian {
+                mean: p[0],
+                sigma: p[1],
+            },
+            K::GaussianProduct => M::GaussianProduct {
+                mean_a: p[0],
+                sigma_a: p[1],
+                mean_b: p[2],
+                sigma_b: p[3],
+            },
+            K::Bell => M::Bell {
+                center: p[0],
+                width: p[1],
+                slope: p[2],
+            },
+            K::Cosine => M::Cosine {
+                center: p[0],
+                width: p[1],
+            },
+            K::Spike => M::Spike {
+                center: p[0],
+                width: p[1],
+            },
+            K::Sigmoid => M::Sigmoid {
+                inflection: p[0],
+                slope: p[1],
+            },
+            K::SigmoidDifference => M::SigmoidDifference {
+                left: p[0],
+                rising: p[1],
+                falling: p[2],
+                right: p[3],
+            },
+            K::SigmoidProduct => M::SigmoidProduct {
+                left: p[0],
+                rising: p[1],
+                falling: p[2],
+                right: p[3],
+            },
+            K::Concave => M::Concave {
+                inflection: p[0],
+                end: p[1],
+            },
+            K::Binary => M::Binary {
+                start: p[0],
+                direction: p[1],
+            },
+            K::Points | K::Singletons | K::Discrete | K::Linear | K::Function => {
+                unreachable!("handled above")
+            }
+        })
+    }
+
+    /// fuzzylite's class name and parameters (in fuzzylite's order) of a
+    /// parametric membership function; `None` for the IEC and jFuzzyLogic-only
+    /// forms and for a `Function`.
+    pub fn fuzzylite_form(&self) -> Option<(&'static str, Vec<f64>)> {
+        let kind = self.kind();
+        if kind == K::Function {
+            return None;
+        }
+        let word = row(kind).fuzzylite?.word;
+        Some((word, self.params()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_kind_has_one_row_and_round_trips() {
+        for r in SHAPES {
+            assert_eq!(SHAPES.iter().filter(|s| s.kind == r.kind).count(), 1);
+            let n = r.count.unwrap_or(4);
+            let p: Vec<f64> = (1..=n).map(|i| i as f64).collect();
+            if let Some(m) = Membership::from_params(r.kind, &p) {
+                assert_eq!(m.kind(), r.kind);
+                assert_eq!(m.params(), p);
+            } else {
+                assert_eq!(r.kind, K::Function);
+            }
+        }
+        assert_eq!(SHAPES.len(), 24);
+    }
+
+    #[test]
+    fn jfuzzylogic_spellings_map_onto_the_model() {
+        let (r, s) = lookup("gbell").unwrap();
+        let p = (s.to_model)([2.0, 3.0, 5.0, 0.0]);
+        assert_eq!(
+            Membership::from_params(r.kind, &p[..3]),
+            Some(Membership::Bell {
+                center: 5.0,
+                width: 2.0,
+                slope: 3.0
+            })
+        );
+        let (r, s) = lookup("COSINE").unwrap();
+        let p = (s.to_model)([2.0, 1.0, 0.0, 0.0]);
+        assert_eq!(
+            Membership::from_params(r.kind, &p[..2]),
+            Some(Membership::Cosine {
+                center: 1.0,
+                width: 4.0
+            })
+        );
+    }
+
+    #[test]
+    fn cosine_is_case_sensitive_for_fuzzylite_only() {
+        assert_eq!(lookup("Cosine").unwrap().1.word, "Cosine");
+        assert_eq!(lookup("cosine").unwrap().1.word, "COSINE");
+        assert_eq!(lookup("COSINE").unwrap().1.word, "COSINE");
+        assert!(lookup("triangle").is_none());
+        assert!(lookup("trian").is_some());
+        assert_eq!(
+            fuzzylite_ignoring_case("triangle").unwrap().word,
+            "Triangle"
+        );
+    }
+}
