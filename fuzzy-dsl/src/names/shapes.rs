@@ -108,8 +108,7 @@ const fn variadic(
 
 use ShapeKind as K;
 
-/// Every shape, in fuzzylite's order; the suggestions list the jFuzzyLogic words
-/// first, in this order too.
+/// Every shape, in fuzzylite's order.
 pub const SHAPES: &[ShapeRow] = &[
     variadic(K::Points, None, None),
     shape(K::Singleton, &["x"], None, None),
@@ -283,20 +282,42 @@ pub fn fuzzylite_ignoring_case(name: &str) -> Option<&'static Spelling> {
         .find(|s| s.word.eq_ignore_ascii_case(name))
 }
 
-/// Every shape word, for suggestions: the jFuzzyLogic words (fixed-length shapes,
-/// then the others), then the fuzzylite words in the same way.
+/// The order in which suggestions list the jFuzzyLogic shape words (the fuzzylite
+/// words follow in table order).
+const JFUZZYLOGIC_ORDER: [ShapeKind; 8] = [
+    K::Triangle,
+    K::Trapezoid,
+    K::Gaussian,
+    K::GaussianProduct,
+    K::Bell,
+    K::Sigmoid,
+    K::SigmoidDifference,
+    K::Cosine,
+];
+
+/// Every shape word, for suggestions: the jFuzzyLogic words (fixed-length shapes
+/// in [`JFUZZYLOGIC_ORDER`], then the others), then the fuzzylite words
+/// (fixed-length shapes, then the others) in table order.
 pub fn all_words() -> Vec<&'static str> {
-    let mut v = Vec::new();
-    for dialect in [|r: &ShapeRow| r.jfuzzylogic, |r: &ShapeRow| r.fuzzylite] {
-        for fixed in [true, false] {
-            v.extend(
-                SHAPES
-                    .iter()
-                    .filter(|r| r.count.is_some() == fixed)
-                    .filter_map(|r| dialect(r).map(|s| s.word)),
-            );
-        }
-    }
+    let rank = |r: &&ShapeRow| JFUZZYLOGIC_ORDER.iter().position(|k| *k == r.kind);
+    let mut fixed_jfl: Vec<&ShapeRow> = SHAPES
+        .iter()
+        .filter(|r| r.count.is_some() && r.jfuzzylogic.is_some())
+        .collect();
+    fixed_jfl.sort_by_key(rank);
+    let mut v: Vec<&'static str> = fixed_jfl
+        .iter()
+        .filter_map(|r| r.jfuzzylogic.map(|s| s.word))
+        .collect();
+    let words = |fixed: bool, dialect: fn(&ShapeRow) -> Option<Spelling>| {
+        SHAPES
+            .iter()
+            .filter(move |r| r.count.is_some() == fixed)
+            .filter_map(move |r| dialect(r).map(|s| s.word))
+    };
+    v.extend(words(false, |r| r.jfuzzylogic));
+    v.extend(words(true, |r| r.fuzzylite));
+    v.extend(words(false, |r| r.fuzzylite));
     v
 }
 
@@ -541,6 +562,33 @@ mod tests {
                 width: 4.0
             })
         );
+    }
+
+    #[test]
+    fn suggestions_list_every_word_once_in_dialect_order() {
+        let words = all_words();
+        let fixed_jfl = SHAPES
+            .iter()
+            .filter(|r| r.count.is_some() && r.jfuzzylogic.is_some());
+        assert_eq!(fixed_jfl.count(), JFUZZYLOGIC_ORDER.len());
+        assert_eq!(
+            words[..10],
+            [
+                "TRIAN",
+                "TRAPE",
+                "GAUSS",
+                "GAUSS2",
+                "GBELL",
+                "SIGM",
+                "DSIGM",
+                "COSINE",
+                "SINGLETONS",
+                "FUNCTION"
+            ]
+        );
+        assert_eq!(words[10..13], ["Triangle", "Trapezoid", "Rectangle"]);
+        assert_eq!(words[words.len() - 3..], ["Discrete", "Linear", "Function"]);
+        assert_eq!(words.len(), 31);
     }
 
     #[test]
