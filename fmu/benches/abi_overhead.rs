@@ -67,9 +67,28 @@ extern "C" {
     fn libc_free(p: *mut c_void);
 }
 
+/// `libfmu.so` of this build: `$WMR_FMU_LIB`, or the newest copy in the bench
+/// executable's directory (`deps/`) or its parent.
+fn find_library(exe: &Path) -> std::path::PathBuf {
+    if let Some(p) = std::env::var_os("WMR_FMU_LIB") {
+        return p.into();
+    }
+    let dir = exe.parent().unwrap_or(Path::new("."));
+    let mut candidates = vec![dir.join("libfmu.so")];
+    if let Some(up) = dir.parent() {
+        candidates.push(up.join("libfmu.so"));
+    }
+    candidates
+        .into_iter()
+        .filter_map(|p| Some((std::fs::metadata(&p).and_then(|m| m.modified()).ok()?, p)))
+        .max()
+        .map(|(_, p)| p)
+        .expect("libfmu.so next to the bench (cargo bench builds it)")
+}
+
 fn main() {
     let exe = std::env::current_exe().unwrap();
-    let lib_path = fmu::package::find_library(&exe).expect("libfmu.so");
+    let lib_path = find_library(&exe);
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
     let scenario = robot::scenario::Scenario::load(&root.join("scenarios/fig15.toml")).unwrap();
 

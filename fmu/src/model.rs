@@ -29,6 +29,25 @@ impl From<String> for ModelError {
     }
 }
 
+/// Why a model's internal state could not be saved or restored.
+#[derive(Debug, thiserror::Error)]
+pub enum StateError {
+    /// The state is not valid JSON of the model's state type.
+    #[error("{0}")]
+    Json(#[from] serde_json::Error),
+    /// The model could not be rebuilt from the restored values.
+    #[error("{0}")]
+    Rebuild(String),
+    /// The state was saved by a model with another number of robots.
+    #[error("state has {found} robots, the model {expected}")]
+    Robots {
+        /// Robots in the state.
+        found: usize,
+        /// Robots in this model.
+        expected: usize,
+    },
+}
+
 /// Messages a model wants to pass to the master's logger (category `logEvents`).
 #[derive(Debug, Default)]
 pub struct Log {
@@ -79,10 +98,10 @@ pub trait Model: Send {
     ) -> Result<(), ModelError>;
 
     /// The internal state (everything not in [`Values`]) as JSON.
-    fn save_state(&self) -> Result<serde_json::Value, String>;
+    fn save_state(&self) -> Result<serde_json::Value, StateError>;
 
     /// Restores a state produced by [`Model::save_state`] of the same model;
     /// `values` are the restored values (parameters included), so a model that
     /// was not initialized yet can rebuild itself first.
-    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), String>;
+    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), StateError>;
 }

@@ -1,26 +1,56 @@
 //! The models this library serves, and how `fmi2Instantiate` picks one from a GUID.
 
-use crate::meta::ModelInfo;
+use crate::meta::info::{ModelInfo, ModelKind};
 use crate::model::{Context, Model};
 use crate::models;
-use serde::{Deserialize, Serialize};
-use std::path::Path;
+use crate::models::fuzzy_controller::{FclError, FuzzyController};
+use fuzzy_dsl::Engine;
+use std::path::{Path, PathBuf};
 
-/// Which implementation serves a model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ModelKind {
-    /// The WMRD block.
-    Kinematics,
-    /// The position-and-direction block.
-    PositionDirection,
-    /// The distance sensors with their memory.
-    DistanceSensor,
-    /// The complete robot.
-    Robot,
-    /// A controller from any FCL file.
-    FuzzyController,
-    /// A leader and its followers.
-    Formation,
+/// What an instance is made from: the model's metadata and, for a
+/// FuzzyController, the engine compiled when its FCL was read (so the FCL is
+/// parsed once per `fmi2Instantiate`; `fmi2Reset` clones the engine).
+#[derive(Debug, Clone)]
+pub struct Prototype {
+    /// The metadata.
+    pub info: ModelInfo,
+    engine: Option<Engine>,
+}
+
+impl From<ModelInfo> for Prototype {
+    /// A prototype without a compiled engine (a FuzzyController compiles its
+    /// resource when created).
+    fn from(info: ModelInfo) -> Self {
+        Prototype { info, engine: None }
+    }
+}
+
+/// Why no model serves a GUID.
+#[derive(Debug, thiserror::Error)]
+pub enum ResolveError {
+    /// Not built in, and no resources to read an FCL file from.
+    #[error("GUID {0} belongs to none of this library's built-in models, and there is no resource directory to read an FCL file from")]
+    Unknown(String),
+    /// Not built in, and the FCL resource is unusable.
+    #[error(
+        "GUID {guid} is not built in, and the FuzzyController resource is unusable:\n{source}"
+    )]
+    Resource {
+        /// The GUID asked for.
+        guid: String,
+        /// Why the resource is unusable.
+        source: FclError,
+    },
+    /// The FCL resource defines another model.
+    #[error("GUID mismatch: the FCL in {} gives {found}, the master asked for {guid}", dir.display())]
+    Mismatch {
+        /// The resource directory.
+        dir: PathBuf,
+        /// The GUID of its FCL.
+        found: String,
+        /// The GUID asked for.
+        guid: String,
+    },
 }
 
 /// The metadata of every model with a fixed interface, in packing order.
@@ -42,39 +72,43 @@ pub fn builtin(name: &str) -> Option<ModelInfo> {
 /// Finds the model an FMU with `guid` serves. Built-in models are recognised by
 /// their GUID alone; any other GUID must be that of the FuzzyController defined by
 /// the one `.fcl` file in `resource_dir`.
-pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<ModelInfo, String> {
+pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<Prototype, ResolveError> {
     if let Some(m) = builtin_models().into_iter().find(|m| m.guid() == guid) {
-        return Ok(m);
+        return Ok(m.into());
     }
     let Some(dir) = resource_dir else {
-        return Err(format!(
-            "GUID {guid} belongs to none of this library's built-in models, and there is no resource directory to read an FCL file from"
-        ));
+        return Err(ResolveError::Unknown(guid.to_string()));
     };
-    let info = models::fuzzy_controller::from_resources(dir).map_err(|e| {
-        format!("GUID {guid} is not built in, and the FuzzyController resource is unusable:\n{e}")
-    })?;
+    let (info, engine) =
+        models::fuzzy_controller::from_resources(dir).map_err(|source| ResolveError::Resource {
+            guid: guid.to_string(),
+            source,
+        })?;
     if info.guid() != guid {
-        return Err(format!(
-            "GUID mismatch: the FCL in {} gives {}, the master asked for {guid}",
-            dir.display(),
-            info.guid()
-        ));
+        return Err(ResolveError::Mismatch {
+            dir: dir.to_owned(),
+            found: info.guid(),
+            guid: guid.to_string(),
+        });
     }
-    Ok(info)
+    Ok(Prototype {
+        info,
+        engine: Some(engine),
+    })
 }
 
-/// Creates the model behind `info`.
-pub fn create(info: &ModelInfo, ctx: &Context) -> Result<Box<dyn Model>, String> {
-    Ok(match info.kind {
+/// Creates the model behind `proto`.
+pub fn create(proto: &Prototype, ctx: &Context) -> Result<Box<dyn Model>, FclError> {
+    Ok(match proto.info.kind {
         ModelKind::Kinematics => Box::new(models::kinematics::Kinematics::default()),
         ModelKind::PositionDirection => Box::new(models::position_direction::PositionDirection),
         ModelKind::DistanceSensor => Box::new(models::distance_sensor::DistanceSensor::default()),
         ModelKind::Robot => Box::new(models::robot_fmu::RobotModel::new(ctx)),
         ModelKind::Formation => Box::new(models::formation_fmu::FormationModel::new(ctx)),
-        ModelKind::FuzzyController => {
-            Box::new(models::fuzzy_controller::FuzzyController::new(info)?)
-        }
+        ModelKind::FuzzyController => match &proto.engine {
+            Some(engine) => Box::new(FuzzyController::with_engine(engine.clone())),
+            None => Box::new(FuzzyController::new(&proto.info)?),
+        },
     })
 }
 

@@ -4,7 +4,8 @@
 //! variable table, and the models read their parameters and inputs from it and
 //! write their outputs into it.
 
-use crate::meta::{ModelInfo, Value, Vr};
+use crate::meta::info::ModelInfo;
+use crate::meta::types::{Value, VarType, Vr};
 use serde::{Deserialize, Serialize};
 
 /// The current value of every variable, indexed by value reference.
@@ -22,10 +23,10 @@ impl Values {
             .map(|v| match &v.start {
                 Some(s) => s.clone(),
                 None => match v.ty {
-                    crate::meta::VarType::Real => Value::Real(0.0),
-                    crate::meta::VarType::Integer => Value::Integer(0),
-                    crate::meta::VarType::Boolean => Value::Boolean(false),
-                    crate::meta::VarType::String => Value::String(String::new()),
+                    VarType::Real => Value::Real(0.0),
+                    VarType::Integer => Value::Integer(0),
+                    VarType::Boolean => Value::Boolean(false),
+                    VarType::String => Value::String(String::new()),
                 },
             })
             .collect();
@@ -110,13 +111,12 @@ impl Values {
 
     /// Restores a snapshot taken by [`Values::to_snapshot`] of the same model;
     /// fails if its shape or types differ.
-    pub fn from_snapshot(info: &ModelInfo, snap: &[SnapValue]) -> Result<Self, String> {
+    pub fn from_snapshot(info: &ModelInfo, snap: &[SnapValue]) -> Result<Self, SnapshotError> {
         if snap.len() != info.variables.len() {
-            return Err(format!(
-                "state holds {} values, the model has {}",
-                snap.len(),
-                info.variables.len()
-            ));
+            return Err(SnapshotError::Count {
+                found: snap.len(),
+                expected: info.variables.len(),
+            });
         }
         let mut slots = Vec::with_capacity(snap.len());
         for (var, s) in info.variables.iter().zip(snap) {
@@ -127,10 +127,7 @@ impl Values {
                 SnapValue::S(x) => Value::String(x.clone()),
             };
             if v.ty() != var.ty {
-                return Err(format!(
-                    "state has a value of the wrong type for {}",
-                    var.name
-                ));
+                return Err(SnapshotError::Type(var.name.clone()));
             }
             slots.push(v);
         }
@@ -149,4 +146,20 @@ pub enum SnapValue {
     B(bool),
     /// String.
     S(String),
+}
+
+/// Why saved values do not fit a model.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SnapshotError {
+    /// Another number of variables.
+    #[error("state holds {found} values, the model has {expected}")]
+    Count {
+        /// Values in the state.
+        found: usize,
+        /// Variables of the model.
+        expected: usize,
+    },
+    /// A value of another type.
+    #[error("state has a value of the wrong type for {0}")]
+    Type(String),
 }

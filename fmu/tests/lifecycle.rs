@@ -231,9 +231,11 @@ fn fuzzy_controller_is_found_from_its_resource_and_a_corrupt_one_is_refused() {
         fmu::models::fuzzy_controller::info("FuzzyController", "navigation.fcl", text).unwrap();
     let dir = resources(&info, "fc");
     let found = fmu::registry::resolve(&info.guid(), Some(&dir)).unwrap();
-    assert_eq!(found.guid(), info.guid());
+    assert_eq!(found.info.guid(), info.guid());
     std::fs::write(dir.join("navigation.fcl"), &text[..text.len() / 2]).unwrap();
-    let e = fmu::registry::resolve(&info.guid(), Some(&dir)).unwrap_err();
+    let e = fmu::registry::resolve(&info.guid(), Some(&dir))
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("navigation.fcl:"),
         "the FCL diagnostic must be in the message: {e}"

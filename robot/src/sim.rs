@@ -27,7 +27,7 @@ use crate::scenario::{RobotSpec, Scenario};
 pub const ARRIVAL_RADIUS: f64 = 5.0;
 
 /// Per-robot statistics of a run.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RobotStats {
     /// Collision events with segments.
     pub obstacle_collisions: u32,

@@ -26,13 +26,13 @@ pub fn export(rules: &Path, output: &Path, model_name: Option<&str>) -> Result<(
     let text = std::fs::read_to_string(rules)
         .map_err(|e| format!("cannot read {}: {e}", rules.display()))?;
     let name = match model_name {
-        Some(n) => fmu::package::identifier(n)?,
+        Some(n) => fmu_pack::identifier(n).map_err(|e| e.to_string())?,
         None => {
             let stem = output
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default();
-            fmu::package::identifier(&stem).map_err(|e| format!("{e}; pass --model-name"))?
+            fmu_pack::identifier(&stem).map_err(|e| format!("{e}; pass --model-name"))?
         }
     };
     let file_name = rules
@@ -53,12 +53,11 @@ pub fn export(rules: &Path, output: &Path, model_name: Option<&str>) -> Result<(
         format!(
             "{} is not a valid FCL file:\n{}",
             shown,
-            again.unwrap_or(diags)
+            again.unwrap_or_else(|| diags.to_string())
         )
     })?;
-    let exe = std::env::current_exe().map_err(|e| format!("cannot locate wmr: {e}"))?;
-    let lib = fmu::package::find_library(&exe)?;
-    fmu::package::write_fmu(output, &info, &name, &lib)
+    let lib = crate::fmu_library::library_bytes()?;
+    fmu_pack::write_fmu(output, &info, &name, &lib).map_err(|e| e.to_string())
 }
 
 /// Runs the command.

@@ -4,6 +4,7 @@
 //! its own module with its `Args` and `run`.
 
 mod export_fmu;
+mod fmu_library;
 mod pack;
 mod paper;
 mod simulate;

@@ -18,9 +18,8 @@ pub struct Args {
 
 /// Packs everything into `out`; returns the files written.
 pub fn pack(out: &std::path::Path) -> Result<Vec<PathBuf>, String> {
-    let exe = std::env::current_exe().map_err(|e| format!("cannot locate wmr: {e}"))?;
-    let lib = fmu::package::find_library(&exe)?;
-    fmu::package::pack_all(out, &lib)
+    let lib = crate::fmu_library::library_bytes()?;
+    fmu_pack::pack_all(out, &lib).map_err(|e| e.to_string())
 }
 
 /// Runs the command.

@@ -86,7 +86,7 @@ fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
 /// The models `wmr pack` writes (Robot, Formation, Kinematics, DistanceSensor,
 /// PositionDirection, FuzzyController).
 fn packed_models() -> Vec<String> {
-    fmu::package::packed_models()
+    fmu_pack::packed_models()
         .expect("model metadata")
         .into_iter()
         .map(|m| m.model_name)

@@ -9,7 +9,7 @@ use super::instance::{Fail, Instance, Snapshot, MAGIC};
 use super::logger::{Category, Logger};
 use super::state::Func;
 use super::types::*;
-use crate::meta::{Value, VarType, Vr};
+use crate::meta::types::{Value, VarType, Vr};
 use crate::model::Context;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -183,20 +183,21 @@ fn instantiate(
         return Err(why.clone());
     }
     let dir_ok = dir.as_ref().ok().filter(|d| d.is_dir()).cloned();
-    let info = match crate::registry::resolve(&guid, dir_ok.as_deref()) {
-        Ok(i) => i,
+    let proto = match crate::registry::resolve(&guid, dir_ok.as_deref()) {
+        Ok(p) => p,
         Err(e) => {
             let e = match &dir {
                 Err(why) => format!("{e} ({why})"),
                 Ok(d) if dir_ok.is_none() => {
                     format!("{e} (resource directory {} is missing)", d.display())
                 }
-                Ok(_) => e,
+                Ok(_) => e.to_string(),
             };
             return Err(e);
         }
     };
-    if crate::registry::needs_resources(&info) && dir_ok.is_none() {
+    let info = &proto.info;
+    if crate::registry::needs_resources(info) && dir_ok.is_none() {
         let why = match dir {
             Err(why) => why,
             Ok(d) => format!("resource directory {} does not exist", d.display()),
@@ -206,7 +207,9 @@ fn instantiate(
     let ctx = Context {
         resource_dir: dir_ok,
     };
-    Instance::new(&name, info, ctx, logger).map(Box::new)
+    Instance::new(&name, proto, ctx, logger)
+        .map(Box::new)
+        .map_err(|e| e.to_string())
 }
 
 /// `fmi2Instantiate`: NULL (with the reason logged) for a wrong GUID, model
@@ -702,7 +705,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     unsafe {
         with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
             inst.check(Func::FmuState, "fmi2SerializedFMUstateSize")?;
-            let bytes = state_ref(state)?.to_bytes().map_err(Fail::error)?;
+            let bytes = state_ref(state)?
+                .to_bytes()
+                .map_err(|e| Fail::error(e.to_string()))?;
             if size.is_null() {
                 return Err(Fail::error("size is NULL"));
             }
@@ -727,7 +732,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     unsafe {
         with_instance(c, "fmi2SerializeFMUstate", |inst| {
             inst.check(Func::FmuState, "fmi2SerializeFMUstate")?;
-            let data = state_ref(state)?.to_bytes().map_err(Fail::error)?;
+            let data = state_ref(state)?
+                .to_bytes()
+                .map_err(|e| Fail::error(e.to_string()))?;
             if data.len() > size {
                 return Err(Fail::error(format!(
                     "buffer of {size} bytes is too small for {} bytes",
@@ -761,7 +768,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             if state.is_null() {
                 return Err(Fail::error("FMUstate is NULL"));
             }
-            let snap = Snapshot::from_bytes(data).map_err(Fail::error)?;
+            let snap = Snapshot::from_bytes(data).map_err(|e| Fail::error(e.to_string()))?;
             inst.validate(&snap)?;
             store_state(state, snap);
             Ok(Fmi2Status::Ok)

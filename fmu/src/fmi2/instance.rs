@@ -4,8 +4,12 @@
 use super::logger::{Category, Logger};
 use super::state::{Func, State};
 use super::types::Fmi2Status;
-use crate::meta::{Causality, ModelInfo, Value, VarType, Variability, Vr};
+use crate::meta::info::ModelInfo;
+use crate::meta::types::{Causality, Value, VarType, Variability, Vr};
+use crate::meta::variable::Variable;
 use crate::model::{Context, Log, Model, ModelError};
+use crate::models::fuzzy_controller::FclError;
+use crate::registry::Prototype;
 use crate::values::{SnapValue, Values};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
@@ -64,20 +68,34 @@ pub struct Snapshot {
 /// The bytes every serialized state starts with.
 const STATE_MAGIC: &[u8] = b"WMR-FMI2-STATE-1\n";
 
+/// Why a state cannot be serialized or deserialized.
+#[derive(Debug, thiserror::Error)]
+pub enum SerializeError {
+    /// Serialization failed.
+    #[error("cannot serialize: {0}")]
+    Write(serde_json::Error),
+    /// The bytes do not start with this FMU's header.
+    #[error("not a serialized state of this FMU (wrong header)")]
+    Header,
+    /// The bytes after the header are not a state.
+    #[error("corrupt serialized state: {0}")]
+    Corrupt(serde_json::Error),
+}
+
 impl Snapshot {
     /// The serialized form: a magic line, then JSON.
-    pub fn to_bytes(&self) -> Result<Vec<u8>, String> {
+    pub fn to_bytes(&self) -> Result<Vec<u8>, SerializeError> {
         let mut out = STATE_MAGIC.to_vec();
-        serde_json::to_writer(&mut out, self).map_err(|e| format!("cannot serialize: {e}"))?;
+        serde_json::to_writer(&mut out, self).map_err(SerializeError::Write)?;
         Ok(out)
     }
 
     /// Parses bytes written by [`Snapshot::to_bytes`].
-    pub fn from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
+    pub fn from_bytes(bytes: &[u8]) -> Result<Snapshot, SerializeError> {
         let body = bytes
             .strip_prefix(STATE_MAGIC)
-            .ok_or_else(|| "not a serialized state of this FMU (wrong header)".to_string())?;
-        serde_json::from_slice(body).map_err(|e| format!("corrupt serialized state: {e}"))
+            .ok_or(SerializeError::Header)?;
+        serde_json::from_slice(body).map_err(SerializeError::Corrupt)
     }
 }
 
@@ -92,7 +110,7 @@ pub struct Instance {
     /// [`MAGIC`] while alive.
     pub magic: u64,
     name: String,
-    info: ModelInfo,
+    proto: Prototype,
     guid: String,
     ctx: Context,
     model: Box<dyn Model>,
@@ -115,9 +133,16 @@ pub struct Instance {
 
 impl Instance {
     /// A new instance in state `instantiated`.
-    pub fn new(name: &str, info: ModelInfo, ctx: Context, logger: Logger) -> Result<Self, String> {
-        let model = crate::registry::create(&info, &ctx)?;
-        let values = Values::from_start(&info);
+    pub fn new(
+        name: &str,
+        proto: impl Into<Prototype>,
+        ctx: Context,
+        logger: Logger,
+    ) -> Result<Self, FclError> {
+        let proto = proto.into();
+        let model = crate::registry::create(&proto, &ctx)?;
+        let info = &proto.info;
+        let values = Values::from_start(info);
         let guid = info.guid();
         let reals = |cs: &[Causality]| -> Vec<Vr> {
             info.variables
@@ -131,7 +156,7 @@ impl Instance {
         Ok(Instance {
             magic: MAGIC,
             name: name.to_string(),
-            info,
+            proto,
             guid,
             ctx,
             model,
@@ -157,7 +182,7 @@ impl Instance {
 
     /// The model metadata.
     pub fn info(&self) -> &ModelInfo {
-        &self.info
+        &self.proto.info
     }
 
     /// Logs a message at `cat`.
@@ -295,8 +320,9 @@ impl Instance {
     pub fn reset(&mut self) -> CallResult {
         self.check(Func::Reset, "fmi2Reset")?;
         self.trace(|| "fmi2Reset".into());
-        self.model = crate::registry::create(&self.info, &self.ctx).map_err(Fail::error)?;
-        self.values = Values::from_start(&self.info);
+        self.model = crate::registry::create(&self.proto, &self.ctx)
+            .map_err(|e| Fail::error(e.to_string()))?;
+        self.values = Values::from_start(&self.proto.info);
         self.state = State::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;
@@ -313,7 +339,7 @@ impl Instance {
             &self.real_settable
         };
         list.iter()
-            .filter_map(|&vr| self.info.variable(vr))
+            .filter_map(|&vr| self.proto.info.variable(vr))
             .filter(|v| causalities.contains(&v.causality))
             .find_map(|v| {
                 let x = self.values.real(v.vr);
@@ -321,8 +347,9 @@ impl Instance {
             })
     }
 
-    fn lookup(&self, vr: Vr, ty: VarType, func: &str) -> Result<&crate::meta::Variable, Fail> {
+    fn lookup(&self, vr: Vr, ty: VarType, func: &str) -> Result<&Variable, Fail> {
         let var = self
+            .proto
             .info
             .variable(vr)
             .ok_or_else(|| Fail::error(format!("{func}: unknown value reference {vr}")))?;
@@ -512,7 +539,8 @@ impl Instance {
     pub fn restore(&mut self, snap: &Snapshot) -> CallResult {
         self.check(Func::FmuState, "fmi2SetFMUstate")?;
         self.validate(snap)?;
-        let values = Values::from_snapshot(&self.info, &snap.values).map_err(Fail::error)?;
+        let values = Values::from_snapshot(&self.proto.info, &snap.values)
+            .map_err(|e| Fail::error(e.to_string()))?;
         self.model
             .load_state(snap.model.clone(), &values)
             .map_err(|e| Fail::error(format!("cannot restore the model state: {e}")))?;
@@ -537,7 +565,8 @@ impl Instance {
         if matches!(snap.state, State::Fatal) {
             return Err(Fail::error("the state was saved in state fatal"));
         }
-        Values::from_snapshot(&self.info, &snap.values).map_err(Fail::error)?;
+        Values::from_snapshot(&self.proto.info, &snap.values)
+            .map_err(|e| Fail::error(e.to_string()))?;
         Ok(())
     }
 

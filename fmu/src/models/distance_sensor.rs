@@ -1,10 +1,13 @@
 //! `DistanceSensor`: three rays (−30°, 0, +30°) against segment obstacles, plus
 //! the sensor memory the robot puts in front of its controller.
 
+use super::defaults::{fig16_ref, ROBOT_EXPERIMENT};
+use super::memory_vars::{self, memory_params, FRONT_HOLD_DOC, RELEASE_DOC, SIDE_HOLD_DOC};
 use super::obstacles;
-use crate::meta::{ModelInfo, Value, VarType, Variable};
-use crate::model::{Log, Model, ModelError};
-use crate::registry::ModelKind;
+use crate::meta::info::{ModelInfo, ModelKind};
+use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
+use crate::meta::types::Value;
+use crate::model::{Log, Model, ModelError, StateError};
 use crate::values::Values;
 use robot::kinematics::{KinematicsParams, Pose};
 use robot::memory::{MemoryParams, MemoryState};
@@ -12,143 +15,53 @@ use robot::obstacles::ObstacleMap;
 use robot::robot::wheel_travel;
 use robot::sensors::SensorParams;
 
-/// Value references.
-pub mod vr {
-    use crate::meta::Vr;
-    /// Obstacles, `"x1 y1 x2 y2; …"`.
-    pub const OBSTACLES: Vr = 0;
-    /// Ray range, cm.
-    pub const SENSOR_RANGE: Vr = 1;
-    /// Memory hold for the side rays, cm of wheel travel.
-    pub const SIDE_HOLD: Vr = 2;
-    /// Memory hold for the front ray, cm of wheel travel.
-    pub const FRONT_HOLD: Vr = 3;
-    /// Memory release slope.
-    pub const RELEASE: Vr = 4;
-    /// x, cm.
-    pub const X: Vr = 5;
-    /// y, cm.
-    pub const Y: Vr = 6;
-    /// Heading, rad.
-    pub const THETA: Vr = 7;
-    /// Left wheel speed (drives the memory), cm/s.
-    pub const V_LEFT: Vr = 8;
-    /// Right wheel speed (drives the memory), cm/s.
-    pub const V_RIGHT: Vr = 9;
-    /// Live left ray, cm.
-    pub const E_LEFT: Vr = 10;
-    /// Live front ray, cm.
-    pub const E_FRONT: Vr = 11;
-    /// Live right ray, cm.
-    pub const E_RIGHT: Vr = 12;
-    /// Remembered left reading, cm.
-    pub const M_LEFT: Vr = 13;
-    /// Remembered front reading, cm.
-    pub const M_FRONT: Vr = 14;
-    /// Remembered right reading, cm.
-    pub const M_RIGHT: Vr = 15;
+/// What the outputs are read from: the live rays and the controller's view.
+pub struct Readings {
+    raw: [f64; 3],
+    view: [f64; 3],
 }
 
-/// The memory parameters as FMU parameters (shared with the Robot model).
-pub fn memory_variables(side: u32, front: u32, release: u32) -> [Variable; 3] {
-    let d = MemoryParams::default();
-    [
-        Variable::parameter(side, "side_hold", Value::Real(d.side_hold))
-            .unit("cm")
-            .doc("Sensor memory: side rays hold their closest reading for this much wheel travel"),
-        Variable::parameter(front, "front_hold", Value::Real(d.front_hold))
-            .unit("cm")
-            .doc("Sensor memory: hold distance of the front ray"),
-        Variable::parameter(release, "release", Value::Real(d.release))
-            .doc("Sensor memory: cm of reading regained per cm of travel after the hold"),
-    ]
+fn fig16_obstacles() -> Value {
+    Value::String(obstacles::format(&fig16_ref().obstacles))
 }
 
-/// The model's metadata. Obstacles default to fig 16's.
+fn default_range() -> Value {
+    Value::Real(SensorParams::default().range)
+}
+
+crate::variables! {
+    /// The model's variables, in value-reference order. Obstacles default to fig 16's.
+    pub static VARIABLES: [VarDecl<Readings>], vr {
+        OBSTACLES = string_parameter("obstacles", fig16_obstacles).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
+        SENSOR_RANGE = parameter("sensor_range", Start::Computed(default_range)).unit("cm").doc("Ray range; a ray that hits nothing reads this"),
+        SIDE_HOLD = parameter("side_hold", Start::Computed(memory_vars::side_hold)).unit("cm").doc(SIDE_HOLD_DOC),
+        FRONT_HOLD = parameter("front_hold", Start::Computed(memory_vars::front_hold)).unit("cm").doc(FRONT_HOLD_DOC),
+        RELEASE = parameter("release", Start::Computed(memory_vars::release)).doc(RELEASE_DOC),
+        X = input("x", Start::Real(0.0)).unit("cm").doc("Robot x"),
+        Y = input("y", Start::Real(0.0)).unit("cm").doc("Robot y"),
+        THETA = input("theta", Start::Real(0.0)).unit("rad").doc("Robot heading, from +y, clockwise positive"),
+        V_LEFT = input("v_left", Start::Real(0.0)).unit("cm/s").doc("Left wheel speed over the coming step (wheel travel drives the memory)"),
+        V_RIGHT = input("v_right", Start::Real(0.0)).unit("cm/s").doc("Right wheel speed over the coming step"),
+        E_LEFT = real("e_left", |r| r.raw[0]).unit("cm").doc("Live distance along the left ray (theta - 30 deg)").depends(&[X, Y, THETA]),
+        E_FRONT = real("e_front", |r| r.raw[1]).unit("cm").doc("Live distance along the front ray").depends(&[X, Y, THETA]),
+        E_RIGHT = real("e_right", |r| r.raw[2]).unit("cm").doc("Live distance along the right ray (theta + 30 deg)").depends(&[X, Y, THETA]),
+        M_LEFT = real("m_left", |r| r.view[0]).unit("cm").doc("Left reading after the sensor memory (the controller's input)").depends(&[X, Y, THETA]),
+        M_FRONT = real("m_front", |r| r.view[1]).unit("cm").doc("Front reading after the sensor memory, lowered to the distance ahead of a side point in the body's swept corridor (the controller's input)").depends(&[X, Y, THETA]),
+        M_RIGHT = real("m_right", |r| r.view[2]).unit("cm").doc("Right reading after the sensor memory").depends(&[X, Y, THETA]),
+    }
+}
+
+/// The model's metadata.
 pub fn info() -> ModelInfo {
-    use vr::*;
-    let pose = [X, Y, THETA];
-    let fig16 = super::defaults::fig16();
-    let range = SensorParams::default().range;
-    let mut variables = vec![
-        Variable::parameter(
-            OBSTACLES,
-            "obstacles",
-            Value::String(obstacles::format(&fig16.obstacles)),
-        )
-        .doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
-        Variable::parameter(SENSOR_RANGE, "sensor_range", Value::Real(range))
-            .unit("cm")
-            .doc("Ray range; a ray that hits nothing reads this"),
-    ];
-    variables.extend(memory_variables(SIDE_HOLD, FRONT_HOLD, RELEASE));
-    variables.extend([
-        Variable::input(X, "x", Value::Real(0.0))
-            .unit("cm")
-            .doc("Robot x"),
-        Variable::input(Y, "y", Value::Real(0.0))
-            .unit("cm")
-            .doc("Robot y"),
-        Variable::input(THETA, "theta", Value::Real(0.0))
-            .unit("rad")
-            .doc("Robot heading, from +y, clockwise positive"),
-        Variable::input(V_LEFT, "v_left", Value::Real(0.0))
-            .unit("cm/s")
-            .doc("Left wheel speed over the coming step (wheel travel drives the memory)"),
-        Variable::input(V_RIGHT, "v_right", Value::Real(0.0))
-            .unit("cm/s")
-            .doc("Right wheel speed over the coming step"),
-        Variable::output(E_LEFT, "e_left", VarType::Real)
-            .unit("cm")
-            .doc("Live distance along the left ray (theta - 30 deg)")
-            .depends(&pose),
-        Variable::output(E_FRONT, "e_front", VarType::Real)
-            .unit("cm")
-            .doc("Live distance along the front ray")
-            .depends(&pose),
-        Variable::output(E_RIGHT, "e_right", VarType::Real)
-            .unit("cm")
-            .doc("Live distance along the right ray (theta + 30 deg)")
-            .depends(&pose),
-        Variable::output(M_LEFT, "m_left", VarType::Real)
-            .unit("cm")
-            .doc("Left reading after the sensor memory (the controller's input)")
-            .depends(&pose),
-        Variable::output(M_FRONT, "m_front", VarType::Real)
-            .unit("cm")
-            .doc("Front reading after the sensor memory, lowered to the distance ahead of a side point in the body's swept corridor (the controller's input)")
-            .depends(&pose),
-        Variable::output(M_RIGHT, "m_right", VarType::Real)
-            .unit("cm")
-            .doc("Right reading after the sensor memory")
-            .depends(&pose),
-    ]);
     ModelInfo {
         model_name: "DistanceSensor".into(),
         description: "Three distance rays against segment obstacles, with the sensor memory".into(),
         kind: ModelKind::DistanceSensor,
-        variables,
-        default_experiment: super::ROBOT_EXPERIMENT,
+        variables: resolve(VARIABLES),
+        default_experiment: ROBOT_EXPERIMENT,
         resources: Vec::new(),
         guid_seed: String::new(),
     }
-}
-
-/// Reads the memory parameters.
-pub fn memory_params(
-    v: &Values,
-    side: u32,
-    front: u32,
-    release: u32,
-) -> Result<MemoryParams, ModelError> {
-    let p = MemoryParams {
-        side_hold: v.real(side),
-        front_hold: v.real(front),
-        release: v.real(release),
-        ..MemoryParams::default()
-    };
-    p.validate().map_err(ModelError::Error)?;
-    Ok(p)
 }
 
 /// What the sensor keeps between steps.
@@ -168,6 +81,19 @@ pub struct DistanceSensor {
 }
 
 impl DistanceSensor {
+    /// The map, sensor and memory parameters the values describe.
+    fn build(v: &Values) -> Result<(ObstacleMap, SensorParams, MemoryParams), String> {
+        let segs = obstacles::parse(v.string(vr::OBSTACLES)).map_err(|e| e.to_string())?;
+        let sensors = SensorParams {
+            range: v.real(vr::SENSOR_RANGE),
+            ..SensorParams::default()
+        };
+        sensors.validate()?;
+        let memory = memory_params(v, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)
+            .map_err(|e| e.message().to_string())?;
+        Ok((ObstacleMap::new(segs), sensors, memory))
+    }
+
     fn measure(&mut self, v: &mut Values, update_memory: bool) {
         let Some(map) = &self.map else { return };
         let pose = Pose::new(v.real(vr::X), v.real(vr::Y), v.real(vr::THETA));
@@ -192,12 +118,6 @@ impl DistanceSensor {
                 self.state.travel,
             );
         }
-        for (i, out) in [vr::E_LEFT, vr::E_FRONT, vr::E_RIGHT]
-            .into_iter()
-            .enumerate()
-        {
-            v.set_real(out, raw[i]);
-        }
         // The controller's view: the front also shows side points in the body's
         // swept corridor (the default body radius), live or remembered by the point
         // memory, as in `robot::Robot::control`.
@@ -211,18 +131,15 @@ impl DistanceSensor {
             self.sensors.range,
             &mut view,
         );
-        for (i, out) in [vr::M_LEFT, vr::M_FRONT, vr::M_RIGHT]
-            .into_iter()
-            .enumerate()
-        {
-            v.set_real(out, view[i]);
-        }
+        let view = [view[0], view[1], view[2]];
+        write_outputs(VARIABLES, 0, &Readings { raw, view }, v);
     }
 }
 
 impl Model for DistanceSensor {
     fn initialize(&mut self, v: &mut Values, _log: &mut Log) -> Result<(), ModelError> {
-        let segs = obstacles::parse(v.string(vr::OBSTACLES)).map_err(ModelError::Error)?;
+        let segs = obstacles::parse(v.string(vr::OBSTACLES))
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         let sensors = SensorParams {
             range: v.real(vr::SENSOR_RANGE),
             ..SensorParams::default()
@@ -261,28 +178,17 @@ impl Model for DistanceSensor {
         Ok(())
     }
 
-    fn save_state(&self) -> Result<serde_json::Value, String> {
-        serde_json::to_value(&self.state).map_err(|e| e.to_string())
+    fn save_state(&self) -> Result<serde_json::Value, StateError> {
+        Ok(serde_json::to_value(&self.state)?)
     }
 
-    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), String> {
-        self.state = serde_json::from_value(state).map_err(|e| e.to_string())?;
+    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), StateError> {
+        self.state = serde_json::from_value(state)?;
         // The map and the sensor parameters derive from the restored values, which may
         // differ from this instance's (a state from another instance, or saved before
         // a change): rebuild them as initialization does, keeping the restored memory.
         // Values that never passed initialization leave the sensor unbuilt.
-        let built = (|| -> Result<_, String> {
-            let segs = obstacles::parse(values.string(vr::OBSTACLES))?;
-            let sensors = SensorParams {
-                range: values.real(vr::SENSOR_RANGE),
-                ..SensorParams::default()
-            };
-            sensors.validate()?;
-            let memory = memory_params(values, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)
-                .map_err(|e| e.message().to_string())?;
-            Ok((ObstacleMap::new(segs), sensors, memory))
-        })();
-        match built {
+        match Self::build(values) {
             Ok((map, sensors, memory)) => {
                 self.map = Some(map);
                 self.sensors = sensors;

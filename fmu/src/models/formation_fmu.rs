@@ -2,239 +2,264 @@
 //! same `robot::sim::Simulation` as `wmr simulate`. Variables are named after the
 //! scenario's robots: `leader.x`, `follower1.x`, `follower1.mode`, …
 //!
-//! The followers' internal state (link, switch, controller memory) is not
-//! serializable in the robot crate, so an FMU state is the list of steps taken;
-//! restoring rebuilds the simulation from the parameters and replays them, which
-//! is exact because the simulation is deterministic (the link's drops use a
-//! seeded generator).
+//! The variables are declared once: [`VARIABLES`] for the whole formation, and
+//! per robot the groups [`START`], [`SLOT`] (followers), [`MOTION`] and
+//! [`FOLLOWER`] (followers), laid out in that order for each robot in turn.
+//!
+//! An FMU state is a snapshot of the simulation ([`super::sim_state`]): the same
+//! size at any simulated time, restored into a simulation rebuilt from the
+//! parameters without replaying the run.
 
+use super::defaults::{fig19, fig19_ref, RULES_FILE};
 use super::obstacles;
-use crate::meta::{ModelInfo, Value, VarType, Variable, Vr};
-use crate::model::{Context, Log, Model, ModelError};
-use crate::registry::ModelKind;
+use super::sim_state::{load_sim, save_sim, SimSnap};
+use crate::meta::info::{DefaultExperiment, ModelInfo, ModelKind};
+use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
+use crate::meta::types::{Value, Vr};
+use crate::meta::variable::Variable;
+use crate::model::{Context, Log, Model, ModelError, StateError};
 use crate::values::Values;
 use robot::controller::NAVIGATION_FCL;
-use robot::formation::{reference_point, Offset};
+use robot::formation::reference_point;
 use robot::kinematics::Pose;
-use robot::scenario::Scenario;
+use robot::scenario::{RobotSpec, Scenario};
 use robot::sim::Simulation;
 
-/// `scenarios/fig19.toml`, compiled in: the default formation.
-pub const FIG19_TOML: &str = include_str!("../../../scenarios/fig19.toml");
-
-/// The fig 19 scenario.
-pub fn fig19() -> Scenario {
-    Scenario::parse(FIG19_TOML, "scenarios/fig19.toml", None)
-        .unwrap_or_else(|e| panic!("the bundled fig19.toml does not parse: {e}"))
+/// The formation-wide outputs.
+pub struct FormationOut {
+    error: f64,
 }
 
-/// Value references of one robot's variables.
-#[derive(Debug, Clone, Copy)]
-struct RobotVrs {
-    x0: Vr,
-    y0: Vr,
-    theta0: Vr,
-    /// Follower only: slot distance and bearing.
-    slot: Option<(Vr, Vr)>,
-    x: Vr,
-    y: Vr,
-    theta: Vr,
-    v_left: Vr,
-    v_right: Vr,
-    arrived: Vr,
-    collisions: Vr,
-    /// Follower only: mode and slot error.
-    follower: Option<(Vr, Vr)>,
+/// One robot's outputs.
+pub struct RobotOut {
+    pose: Pose,
+    v_left: f64,
+    v_right: f64,
+    arrived: bool,
+    collisions: i32,
+    mode: i32,
+    error: f64,
 }
 
-const TARGET_X: Vr = 0;
-const TARGET_Y: Vr = 1;
-const OBSTACLES: Vr = 2;
-const FORMATION_ERROR: Vr = 3;
+fn target_x() -> Value {
+    Value::Real(fig19_ref().target[0])
+}
+fn target_y() -> Value {
+    Value::Real(fig19_ref().target[1])
+}
+fn obstacles_fig19() -> Value {
+    Value::String(obstacles::format(&fig19_ref().obstacles))
+}
 
-/// Lays out the variables for `scenario`'s robots; returns them and the per-robot vrs.
-fn layout(scenario: &Scenario) -> (Vec<Variable>, Vec<RobotVrs>) {
-    let mut vars = vec![
-        Variable::parameter(TARGET_X, "target_x", Value::Real(scenario.target[0]))
-            .unit("cm")
-            .doc("Target of the leader, x"),
-        Variable::parameter(TARGET_Y, "target_y", Value::Real(scenario.target[1]))
-            .unit("cm")
-            .doc("Target of the leader, y"),
-        Variable::parameter(
-            OBSTACLES,
-            "obstacles",
-            Value::String(obstacles::format(&scenario.obstacles)),
-        )
-        .doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 19)"),
-        Variable::output(FORMATION_ERROR, "formation_error", VarType::Real)
-            .unit("cm")
-            .doc("RMS over the followers of the distance to their slot (eq. 5), now"),
-    ];
-    let mut next = vars.len() as Vr;
-    let mut take = || {
-        let v = next;
-        next += 1;
-        v
-    };
-    let mut robots = Vec::new();
-    for spec in &scenario.robots {
-        let n = &spec.name;
-        let p = spec.start;
-        let (x0, y0, theta0) = (take(), take(), take());
-        vars.push(
-            Variable::parameter(x0, &format!("{n}.x0"), Value::Real(p.x))
-                .unit("cm")
-                .doc("Start x"),
-        );
-        vars.push(
-            Variable::parameter(y0, &format!("{n}.y0"), Value::Real(p.y))
-                .unit("cm")
-                .doc("Start y"),
-        );
-        vars.push(
-            Variable::parameter(theta0, &format!("{n}.theta0"), Value::Real(p.theta))
-                .unit("rad")
-                .doc("Start heading, from +y, clockwise positive"),
-        );
-        let slot = spec.follower.as_ref().map(|f| {
-            let (d, b) = (take(), take());
-            vars.push(
-                Variable::parameter(
-                    d,
-                    &format!("{n}.distance"),
-                    Value::Real(f.offset.distance_cm),
-                )
-                .unit("cm")
-                .doc(&format!("Slot distance d from {} (eq. 5)", f.follow)),
-            );
-            vars.push(
-                Variable::parameter(
-                    b,
-                    &format!("{n}.bearing"),
-                    Value::Real(f.offset.bearing_rad),
-                )
-                .unit("rad")
-                .doc(&format!(
-                    "Slot bearing beta from {}'s heading, clockwise positive",
-                    f.follow
-                )),
-            );
-            (d, b)
-        });
-        let out = |vr: Vr, what: &str, unit: &str, doc: &str| {
-            Variable::output(vr, &format!("{n}.{what}"), VarType::Real)
-                .unit(unit)
-                .doc(doc)
-        };
-        let (x, y, theta, vl, vr_) = (take(), take(), take(), take(), take());
-        vars.push(out(x, "x", "cm", "Position x"));
-        vars.push(out(y, "y", "cm", "Position y"));
-        vars.push(out(
-            theta,
-            "theta",
-            "rad",
-            "Heading, from +y, clockwise positive",
-        ));
-        vars.push(out(
-            vl,
-            "v_left",
-            "cm/s",
-            "Left wheel speed during the last step",
-        ));
-        vars.push(out(
-            vr_,
-            "v_right",
-            "cm/s",
-            "Right wheel speed during the last step",
-        ));
-        let (arrived, collisions) = (take(), take());
-        vars.push(
-            Variable::output(arrived, &format!("{n}.arrived"), VarType::Boolean)
-                .doc("Leader: within 5 cm of the target; follower: within 5 cm of its slot with everyone stopped"),
-        );
-        vars.push(
-            Variable::output(collisions, &format!("{n}.collisions"), VarType::Integer)
-                .doc("Collision events so far (obstacles and robots)"),
-        );
-        let follower = spec.follower.as_ref().map(|_| {
-            let (m, e) = (take(), take());
-            vars.push(
-                Variable::output(m, &format!("{n}.mode"), VarType::Integer)
-                    .doc("Active controller: 1 = C1 formation keeping, 2 = C2 avoidance"),
-            );
-            vars.push(out(e, "error", "cm", "Distance to the slot (eq. 5)"));
-            (m, e)
-        });
-        robots.push(RobotVrs {
-            x0,
-            y0,
-            theta0,
-            slot,
-            x,
-            y,
-            theta,
-            v_left: vl,
-            v_right: vr_,
-            arrived,
-            collisions,
-            follower,
-        });
+crate::variables! {
+    /// The formation-wide variables (value references 0..4).
+    pub static VARIABLES: [VarDecl<FormationOut>], vr {
+        TARGET_X = parameter("target_x", Start::Computed(target_x)).unit("cm").doc("Target of the leader, x"),
+        TARGET_Y = parameter("target_y", Start::Computed(target_y)).unit("cm").doc("Target of the leader, y"),
+        OBSTACLES = string_parameter("obstacles", obstacles_fig19).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 19)"),
+        FORMATION_ERROR = real("formation_error", |f| f.error).unit("cm").doc("RMS over the followers of the distance to their slot (eq. 5), now"),
     }
+}
+
+/// A per-robot Real parameter: its row, where its default is in the scenario's
+/// robot spec, and where its value goes.
+pub struct RobotParam {
+    /// The row (named `<robot>.<name>`; `{follow}` in the description is the followed robot).
+    pub decl: VarDecl<RobotOut>,
+    /// The default, read from the scenario's spec.
+    pub get: fn(&RobotSpec) -> f64,
+    /// Applies the value to the spec.
+    pub set: fn(&mut RobotSpec, f64),
+}
+
+const fn param(
+    name: &'static str,
+    unit: &'static str,
+    doc: &'static str,
+    get: fn(&RobotSpec) -> f64,
+    set: fn(&mut RobotSpec, f64),
+) -> RobotParam {
+    RobotParam {
+        decl: VarDecl::parameter(name, Start::None).unit(unit).doc(doc),
+        get,
+        set,
+    }
+}
+
+/// Every robot's start pose.
+pub static START: [RobotParam; 3] = [
+    param("x0", "cm", "Start x", |s| s.start.x, |s, x| s.start.x = x),
+    param("y0", "cm", "Start y", |s| s.start.y, |s, y| s.start.y = y),
+    param(
+        "theta0",
+        "rad",
+        "Start heading, from +y, clockwise positive",
+        |s| s.start.theta,
+        |s, t| s.start.theta = t,
+    ),
+];
+
+/// A follower's slot.
+pub static SLOT: [RobotParam; 2] = [
+    param(
+        "distance",
+        "cm",
+        "Slot distance d from {follow} (eq. 5)",
+        |s| s.follower.as_ref().map_or(0.0, |f| f.offset.distance_cm),
+        |s, d| {
+            if let Some(f) = s.follower.as_mut() {
+                f.offset.distance_cm = d
+            }
+        },
+    ),
+    param(
+        "bearing",
+        "rad",
+        "Slot bearing beta from {follow}'s heading, clockwise positive",
+        |s| s.follower.as_ref().map_or(0.0, |f| f.offset.bearing_rad),
+        |s, b| {
+            if let Some(f) = s.follower.as_mut() {
+                f.offset.bearing_rad = b
+            }
+        },
+    ),
+];
+
+crate::variables! {
+    /// Every robot's outputs.
+    pub static MOTION: [VarDecl<RobotOut>], motion_vr {
+        X = real("x", |r| r.pose.x).unit("cm").doc("Position x"),
+        Y = real("y", |r| r.pose.y).unit("cm").doc("Position y"),
+        THETA = real("theta", |r| r.pose.theta).unit("rad").doc("Heading, from +y, clockwise positive"),
+        V_LEFT = real("v_left", |r| r.v_left).unit("cm/s").doc("Left wheel speed during the last step"),
+        V_RIGHT = real("v_right", |r| r.v_right).unit("cm/s").doc("Right wheel speed during the last step"),
+        ARRIVED = boolean("arrived", |r| r.arrived).doc("Leader: within 5 cm of the target; follower: within 5 cm of its slot with everyone stopped"),
+        COLLISIONS = integer("collisions", |r| r.collisions).doc("Collision events so far (obstacles and robots)"),
+    }
+}
+
+crate::variables! {
+    /// A follower's outputs.
+    pub static FOLLOWER: [VarDecl<RobotOut>], follower_vr {
+        MODE = integer("mode", |r| r.mode).doc("Active controller: 1 = C1 formation keeping, 2 = C2 avoidance"),
+        ERROR = real("error", |r| r.error).unit("cm").doc("Distance to the slot (eq. 5)"),
+    }
+}
+
+/// Where one robot's groups start.
+#[derive(Debug, Clone, Copy)]
+struct RobotLayout {
+    start: Vr,
+    slot: Option<Vr>,
+    motion: Vr,
+    follower: Option<Vr>,
+}
+
+/// Appends one robot's variables for `spec` from `next` on; returns its layout.
+fn lay_out_robot(spec: &RobotSpec, vars: &mut Vec<Variable>) -> RobotLayout {
+    let follow = spec
+        .follower
+        .as_ref()
+        .map(|f| f.follow.as_str())
+        .unwrap_or("");
+    let mut push = |d: &VarDecl<RobotOut>, start: Option<f64>| {
+        let vr = vars.len() as Vr;
+        let mut v = d.variable(
+            vr,
+            format!("{}.{}", spec.name, d.name),
+            d.description.replace("{follow}", follow),
+        );
+        if let Some(x) = start {
+            v.start = Some(Value::Real(x));
+        }
+        vars.push(v);
+        vr
+    };
+    let params = |group: &[RobotParam],
+                  push: &mut dyn FnMut(&VarDecl<RobotOut>, Option<f64>) -> Vr| {
+        group
+            .iter()
+            .map(|p| push(&p.decl, Some((p.get)(spec))))
+            .min()
+            .unwrap_or_default()
+    };
+    let start = params(&START, &mut push);
+    let slot = spec.follower.is_some().then(|| params(&SLOT, &mut push));
+    let outs = |group: &[VarDecl<RobotOut>],
+                push: &mut dyn FnMut(&VarDecl<RobotOut>, Option<f64>) -> Vr| {
+        group
+            .iter()
+            .map(|d| push(d, None))
+            .min()
+            .unwrap_or_default()
+    };
+    let motion = outs(MOTION, &mut push);
+    let follower = spec.follower.is_some().then(|| outs(FOLLOWER, &mut push));
+    RobotLayout {
+        start,
+        slot,
+        motion,
+        follower,
+    }
+}
+
+/// Lays out the variables for `scenario`'s robots; returns them and the per-robot layouts.
+fn layout(scenario: &Scenario) -> (Vec<Variable>, Vec<RobotLayout>) {
+    let mut vars = resolve(VARIABLES);
+    let robots = scenario
+        .robots
+        .iter()
+        .map(|spec| lay_out_robot(spec, &mut vars))
+        .collect();
     (vars, robots)
 }
 
 /// The model's metadata (fig 19's robots, defaults and obstacles).
 pub fn info() -> ModelInfo {
-    let scenario = fig19();
-    let (variables, _) = layout(&scenario);
+    let scenario = fig19_ref();
+    let (variables, _) = layout(scenario);
     ModelInfo {
         model_name: "Formation".into(),
         description: "Leader-follower formation (paper section 4.3, fig 19)".into(),
         kind: ModelKind::Formation,
         variables,
-        default_experiment: crate::meta::DefaultExperiment {
+        default_experiment: DefaultExperiment {
             start_time: 0.0,
             stop_time: 120.0,
             step_size: scenario.dt,
         },
-        resources: vec![(
-            super::robot_fmu::RULES_FILE.into(),
-            NAVIGATION_FCL.as_bytes().to_vec(),
-        )],
+        resources: vec![(RULES_FILE.into(), NAVIGATION_FCL.as_bytes().to_vec())],
         guid_seed: String::new(),
     }
 }
 
 /// The Formation model.
 pub struct FormationModel {
-    robots: Vec<RobotVrs>,
+    robots: Vec<RobotLayout>,
     sim: Option<Simulation>,
-    steps: Vec<u64>,
 }
 
 impl FormationModel {
     /// A new, uninitialized model.
     pub fn new(_ctx: &Context) -> Self {
-        let (_, robots) = layout(&fig19());
-        FormationModel {
-            robots,
-            sim: None,
-            steps: Vec::new(),
-        }
+        let (_, robots) = layout(fig19_ref());
+        FormationModel { robots, sim: None }
     }
 
     fn build(&self, v: &Values) -> Result<Simulation, ModelError> {
         let mut scenario = fig19();
-        scenario.target = [v.real(TARGET_X), v.real(TARGET_Y)];
-        scenario.obstacles = obstacles::parse(v.string(OBSTACLES)).map_err(ModelError::Error)?;
+        scenario.target = [v.real(vr::TARGET_X), v.real(vr::TARGET_Y)];
+        scenario.obstacles = obstacles::parse(v.string(vr::OBSTACLES))
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         for (spec, r) in scenario.robots.iter_mut().zip(&self.robots) {
-            spec.start = Pose::new(v.real(r.x0), v.real(r.y0), v.real(r.theta0));
-            if let (Some(f), Some((d, b))) = (spec.follower.as_mut(), r.slot) {
-                f.offset = Offset {
-                    distance_cm: v.real(d),
-                    bearing_rad: v.real(b),
-                };
+            for (i, p) in START.iter().enumerate() {
+                (p.set)(spec, v.real(r.start + i as Vr));
+            }
+            spec.start = Pose::new(spec.start.x, spec.start.y, spec.start.theta);
+            if let Some(base) = r.slot {
+                for (i, p) in SLOT.iter().enumerate() {
+                    (p.set)(spec, v.real(base + i as Vr));
+                }
             }
         }
         Simulation::new(&scenario, false).map_err(ModelError::Error)
@@ -244,78 +269,70 @@ impl FormationModel {
         let Some(sim) = &self.sim else { return };
         let mut sum = 0.0;
         let mut n = 0;
-        for (r, vrs) in sim.robots.iter().zip(&self.robots) {
+        for (r, layout) in sim.robots.iter().zip(&self.robots) {
             let p = r.state.pose;
-            v.set_real(vrs.x, p.x);
-            v.set_real(vrs.y, p.y);
-            v.set_real(vrs.theta, p.theta);
-            v.set_real(vrs.v_left, r.signals.v_left);
-            v.set_real(vrs.v_right, r.signals.v_right);
-            v.set_boolean(vrs.arrived, r.stats.arrived_at.is_some());
-            v.set_integer(vrs.collisions, r.stats.collisions() as i32);
-            if let (Some(f), Some((mode, err))) = (&r.follower, vrs.follower) {
+            let mut out = RobotOut {
+                pose: p,
+                v_left: r.signals.v_left,
+                v_right: r.signals.v_right,
+                arrived: r.stats.arrived_at.is_some(),
+                collisions: r.stats.collisions() as i32,
+                mode: 0,
+                error: 0.0,
+            };
+            if let Some(f) = &r.follower {
                 let lead = sim.robots[f.followed()].state.pose;
                 let slot = reference_point(lead.x, lead.y, lead.theta, f.offset());
-                let e = (slot[0] - p.x).hypot(slot[1] - p.y);
-                v.set_integer(mode, f.mode() as i32);
-                v.set_real(err, e);
-                sum += e * e;
+                out.error = (slot[0] - p.x).hypot(slot[1] - p.y);
+                out.mode = f.mode() as i32;
+                sum += out.error * out.error;
                 n += 1;
             }
+            write_outputs(MOTION, layout.motion, &out, v);
+            if let Some(base) = layout.follower {
+                write_outputs(FOLLOWER, base, &out, v);
+            }
         }
-        v.set_real(
-            FORMATION_ERROR,
-            if n > 0 { (sum / n as f64).sqrt() } else { 0.0 },
-        );
+        let error = if n > 0 { (sum / n as f64).sqrt() } else { 0.0 };
+        write_outputs(VARIABLES, 0, &FormationOut { error }, v);
     }
 }
 
 impl Model for FormationModel {
     fn initialize(&mut self, v: &mut Values, _log: &mut Log) -> Result<(), ModelError> {
         self.sim = Some(self.build(v)?);
-        self.steps.clear();
         self.write(v);
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        h: f64,
-        _log: &mut Log,
-    ) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &mut Values, _: f64, h: f64, _: &mut Log) -> Result<(), ModelError> {
         let Some(sim) = &mut self.sim else {
             return Err(ModelError::Error("not initialized".into()));
         };
         sim.dt = h;
         sim.step();
-        self.steps.push(h.to_bits());
         self.write(v);
         Ok(())
     }
 
-    fn save_state(&self) -> Result<serde_json::Value, String> {
-        if self.sim.is_none() {
-            return Ok(serde_json::Value::Null);
+    fn save_state(&self) -> Result<serde_json::Value, StateError> {
+        match &self.sim {
+            Some(sim) => Ok(serde_json::to_value(save_sim(sim))?),
+            None => Ok(serde_json::Value::Null),
         }
-        serde_json::to_value(&self.steps).map_err(|e| e.to_string())
     }
 
-    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), String> {
+    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), StateError> {
         if state.is_null() {
             self.sim = None;
-            self.steps.clear();
             return Ok(());
         }
-        let steps: Vec<u64> = serde_json::from_value(state).map_err(|e| e.to_string())?;
-        let mut sim = self.build(values).map_err(|e| e.message().to_string())?;
-        for &h in &steps {
-            sim.dt = f64::from_bits(h);
-            sim.step();
-        }
+        let snap: SimSnap = serde_json::from_value(state)?;
+        let mut sim = self
+            .build(values)
+            .map_err(|e| StateError::Rebuild(e.message().to_string()))?;
+        load_sim(&mut sim, snap)?;
         self.sim = Some(sim);
-        self.steps = steps;
         Ok(())
     }
 }

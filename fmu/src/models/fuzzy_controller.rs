@@ -2,33 +2,81 @@
 //! the file's `VAR_INPUT` and `VAR_OUTPUT`, evaluated by `fuzzy_dsl::Engine`.
 //!
 //! The FCL text travels in `resources/`; the GUID is derived from it, so
-//! `fmi2Instantiate` recognises the model by reading the resource.
+//! `fmi2Instantiate` recognises the model by reading the resource. The text is
+//! parsed once: [`compile`] gives both the metadata and the engine.
 
-use crate::meta::{ModelInfo, Value, VarType, Variable};
-use crate::model::{Log, Model, ModelError};
-use crate::registry::ModelKind;
+use super::defaults::ROBOT_EXPERIMENT;
+use crate::meta::info::{ModelInfo, ModelKind};
+use crate::meta::types::{Value, VarType};
+use crate::meta::variable::Variable;
+use crate::model::{Log, Model, ModelError, StateError};
 use crate::values::Values;
-use fuzzy_dsl::Engine;
-use std::path::Path;
+use fuzzy_dsl::{Diagnostic, Engine, EngineOptions, FunctionBlock};
+use std::path::{Path, PathBuf};
 
 /// The name of the FuzzyController that `wmr pack` makes from navigation.fcl.
 pub const DEFAULT_NAME: &str = "FuzzyController";
 
-/// Compiles `text`, or returns the rendered FCL diagnostics.
-pub fn compile(text: &str, file_name: &str) -> Result<Engine, String> {
-    Engine::from_fcl(text).map_err(|d| fuzzy_dsl::diag::render_all(&d, text, file_name))
+/// Why an FCL file gives no FuzzyController.
+#[derive(Debug, thiserror::Error)]
+pub enum FclError {
+    /// The FCL diagnostics, rendered against the file name.
+    #[error("{0}")]
+    Diagnostics(String),
+    /// The resource directory cannot be listed.
+    #[error("{}: {source}", dir.display())]
+    ListDir {
+        /// The directory.
+        dir: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// No `.fcl` file in the resources.
+    #[error("no .fcl file in {}", .0.display())]
+    NoFile(PathBuf),
+    /// Several `.fcl` files in the resources.
+    #[error("more than one .fcl file in {}", .0.display())]
+    ManyFiles(PathBuf),
+    /// The file cannot be read.
+    #[error("{}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The metadata carries no FCL resource.
+    #[error("the FuzzyController has no FCL resource")]
+    NoResource,
+    /// The FCL resource is not UTF-8.
+    #[error("{name}: {source}")]
+    NotUtf8 {
+        /// The resource name.
+        name: String,
+        /// The cause.
+        source: std::str::Utf8Error,
+    },
 }
 
-/// The metadata of the FuzzyController for FCL `text` (stored as
-/// `resources/<file_name>`), or the rendered diagnostics when it is invalid.
-pub fn info(model_name: &str, file_name: &str, text: &str) -> Result<ModelInfo, String> {
-    let engine = compile(text, file_name)?;
-    let (file, _) =
-        fuzzy_dsl::load(text).map_err(|d| fuzzy_dsl::diag::render_all(&d, text, file_name))?;
-    let block = file
-        .blocks
-        .first()
-        .ok_or("the file has no FUNCTION_BLOCK")?;
+/// Parses and compiles `text` once: its first function block and the engine, or
+/// the rendered FCL diagnostics.
+fn parse(text: &str, file_name: &str) -> Result<(FunctionBlock, Engine), FclError> {
+    let render =
+        |d: &[Diagnostic]| FclError::Diagnostics(fuzzy_dsl::diag::render_all(d, text, file_name));
+    let (file, _warnings) = fuzzy_dsl::load(text).map_err(|d| render(&d))?;
+    let block = file.blocks.into_iter().next().ok_or_else(|| {
+        render(&[Diagnostic::error(
+            "the file has no FUNCTION_BLOCK",
+            fuzzy_dsl::model::Span::new(0, 0),
+        )])
+    })?;
+    let engine = Engine::compile(&block, &EngineOptions::default())
+        .map_err(|e| render(&[Diagnostic::error(e.to_string(), block.span)]))?;
+    Ok((block, engine))
+}
+
+/// The variables of a controller: the engine's inputs, then its outputs.
+fn variables(block: &FunctionBlock, engine: &Engine) -> Vec<Variable> {
     let range_of = |name: &str| block.variable(name).and_then(|v| v.range);
     let describe = |name: &str, what: &str| match range_of(name) {
         Some((lo, hi)) => format!("FCL {what} {name}, RANGE {lo} .. {hi}"),
@@ -54,23 +102,44 @@ pub fn info(model_name: &str, file_name: &str, text: &str) -> Result<ModelInfo, 
                 .depends(&inputs),
         );
     }
-    Ok(ModelInfo {
+    variables
+}
+
+/// The metadata of the FuzzyController for FCL `text` (stored as
+/// `resources/<file_name>`) and its compiled engine, from one parse.
+pub fn compile(
+    model_name: &str,
+    file_name: &str,
+    text: &str,
+) -> Result<(ModelInfo, Engine), FclError> {
+    let (block, engine) = parse(text, file_name)?;
+    let info = ModelInfo {
         model_name: model_name.to_string(),
         description: format!(
             "Fuzzy controller `{}` from {file_name}, evaluated exactly by fuzzy-dsl",
             block.name
         ),
         kind: ModelKind::FuzzyController,
-        variables,
-        default_experiment: super::ROBOT_EXPERIMENT,
+        variables: variables(&block, &engine),
+        default_experiment: ROBOT_EXPERIMENT,
         resources: vec![(file_name.to_string(), text.as_bytes().to_vec())],
         guid_seed: text.to_string(),
-    })
+    };
+    Ok((info, engine))
 }
 
-/// The FuzzyController defined by the one `.fcl` file in `dir`.
-pub fn from_resources(dir: &Path) -> Result<ModelInfo, String> {
-    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+/// The metadata of the FuzzyController for FCL `text`, or the rendered
+/// diagnostics when it is invalid.
+pub fn info(model_name: &str, file_name: &str, text: &str) -> Result<ModelInfo, FclError> {
+    compile(model_name, file_name, text).map(|(info, _)| info)
+}
+
+/// The FuzzyController defined by the one `.fcl` file in `dir`, with its engine.
+pub fn from_resources(dir: &Path) -> Result<(ModelInfo, Engine), FclError> {
+    let entries = std::fs::read_dir(dir).map_err(|source| FclError::ListDir {
+        dir: dir.to_owned(),
+        source,
+    })?;
     let mut fcl: Vec<_> = entries
         .filter_map(|e| e.ok())
         .map(|e| e.path())
@@ -79,15 +148,18 @@ pub fn from_resources(dir: &Path) -> Result<ModelInfo, String> {
     fcl.sort();
     let path = match fcl.as_slice() {
         [one] => one,
-        [] => return Err(format!("no .fcl file in {}", dir.display())),
-        _ => return Err(format!("more than one .fcl file in {}", dir.display())),
+        [] => return Err(FclError::NoFile(dir.to_owned())),
+        _ => return Err(FclError::ManyFiles(dir.to_owned())),
     };
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = std::fs::read_to_string(path).map_err(|source| FclError::Read {
+        path: path.clone(),
+        source,
+    })?;
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    info(DEFAULT_NAME, &name, &text)
+    compile(DEFAULT_NAME, &name, &text)
 }
 
 /// The controller: the compiled engine and its index buffers.
@@ -98,20 +170,25 @@ pub struct FuzzyController {
 }
 
 impl FuzzyController {
-    /// Compiles the FCL carried by `info`.
-    pub fn new(info: &ModelInfo) -> Result<Self, String> {
-        let (name, text) = info
-            .resources
-            .first()
-            .ok_or("the FuzzyController has no FCL resource")?;
-        let text = std::str::from_utf8(text).map_err(|e| format!("{name}: {e}"))?;
-        let engine = compile(text, name)?;
+    /// A controller running `engine` (compiled by [`compile`]).
+    pub fn with_engine(engine: Engine) -> Self {
         let (n, m) = (engine.input_names().len(), engine.output_names().len());
-        Ok(FuzzyController {
+        FuzzyController {
             engine,
             inputs: vec![0.0; n],
             outputs: vec![0.0; m],
-        })
+        }
+    }
+
+    /// Compiles the FCL carried by `info` (when no engine was kept from [`compile`]).
+    pub fn new(info: &ModelInfo) -> Result<Self, FclError> {
+        let (name, text) = info.resources.first().ok_or(FclError::NoResource)?;
+        let text = std::str::from_utf8(text).map_err(|source| FclError::NotUtf8 {
+            name: name.clone(),
+            source,
+        })?;
+        let (_, engine) = parse(text, name)?;
+        Ok(Self::with_engine(engine))
     }
 
     fn evaluate(&mut self, v: &mut Values) {
@@ -143,26 +220,22 @@ impl Model for FuzzyController {
             .map_err(|e| ModelError::Error(e.to_string()))
     }
 
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        _h: f64,
-        _log: &mut Log,
-    ) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &mut Values, _: f64, _: f64, _: &mut Log) -> Result<(), ModelError> {
         self.evaluate(v);
         Ok(())
     }
 
-    fn save_state(&self) -> Result<serde_json::Value, String> {
+    fn save_state(&self) -> Result<serde_json::Value, StateError> {
         // NC memory may hold NaN, which JSON cannot: store the bit patterns.
         let bits: Vec<u64> = self.engine.memory().iter().map(|x| x.to_bits()).collect();
-        serde_json::to_value(bits).map_err(|e| e.to_string())
+        Ok(serde_json::to_value(bits)?)
     }
 
-    fn load_state(&mut self, state: serde_json::Value, _values: &Values) -> Result<(), String> {
-        let bits: Vec<u64> = serde_json::from_value(state).map_err(|e| e.to_string())?;
+    fn load_state(&mut self, state: serde_json::Value, _: &Values) -> Result<(), StateError> {
+        let bits: Vec<u64> = serde_json::from_value(state)?;
         let mem: Vec<f64> = bits.into_iter().map(f64::from_bits).collect();
-        self.engine.set_memory(&mem).map_err(|e| e.to_string())
+        self.engine
+            .set_memory(&mem)
+            .map_err(|e| StateError::Rebuild(e.to_string()))
     }
 }

@@ -1,10 +1,36 @@
 //! The `obstacles` String parameter: segments `"x1 y1 x2 y2; x1 y1 x2 y2; …"` in cm.
 
+use crate::meta::types::format_real;
 use robot::geometry::Segment;
+
+/// A malformed `obstacles` string.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ObstaclesError {
+    /// A segment without exactly four numbers.
+    #[error(
+        "obstacles: segment {segment} ({text:?}) has {count} numbers, expected 4 (x1 y1 x2 y2)"
+    )]
+    Count {
+        /// 1-based segment number.
+        segment: usize,
+        /// Its text.
+        text: String,
+        /// How many numbers it has.
+        count: usize,
+    },
+    /// A number that does not parse or is not finite.
+    #[error("obstacles: segment {segment}: {text:?} is not a finite number")]
+    Number {
+        /// 1-based segment number.
+        segment: usize,
+        /// The offending word.
+        text: String,
+    },
+}
 
 /// Parses `"x1 y1 x2 y2; …"` (numbers separated by spaces or commas, segments
 /// by `;`; an empty string or empty segments mean none). Errors name the segment.
-pub fn parse(text: &str) -> Result<Vec<Segment>, String> {
+pub fn parse(text: &str) -> Result<Vec<Segment>, ObstaclesError> {
     let mut out = Vec::new();
     for (i, part) in text.split(';').enumerate() {
         let nums: Vec<&str> = part
@@ -15,12 +41,11 @@ pub fn parse(text: &str) -> Result<Vec<Segment>, String> {
             continue;
         }
         if nums.len() != 4 {
-            return Err(format!(
-                "obstacles: segment {} ({:?}) has {} numbers, expected 4 (x1 y1 x2 y2)",
-                i + 1,
-                part.trim(),
-                nums.len()
-            ));
+            return Err(ObstaclesError::Count {
+                segment: i + 1,
+                text: part.trim().to_string(),
+                count: nums.len(),
+            });
         }
         let mut v = [0.0; 4];
         for (slot, s) in v.iter_mut().zip(&nums) {
@@ -28,8 +53,9 @@ pub fn parse(text: &str) -> Result<Vec<Segment>, String> {
                 .parse::<f64>()
                 .ok()
                 .filter(|x| x.is_finite())
-                .ok_or_else(|| {
-                    format!("obstacles: segment {}: {s:?} is not a finite number", i + 1)
+                .ok_or_else(|| ObstaclesError::Number {
+                    segment: i + 1,
+                    text: s.to_string(),
                 })?;
         }
         out.push(Segment::new(v[0], v[1], v[2], v[3]));
@@ -44,10 +70,10 @@ pub fn format(segments: &[Segment]) -> String {
         .map(|s| {
             format!(
                 "{} {} {} {}",
-                crate::meta::format_real(s.a.x),
-                crate::meta::format_real(s.a.y),
-                crate::meta::format_real(s.b.x),
-                crate::meta::format_real(s.b.y)
+                format_real(s.a.x),
+                format_real(s.a.y),
+                format_real(s.b.x),
+                format_real(s.b.y)
             )
         })
         .collect::<Vec<_>>()
@@ -65,9 +91,9 @@ mod tests {
         assert_eq!(segs[1].b.y, 250.0);
         assert_eq!(parse(&format(&segs)).unwrap(), segs);
         assert!(parse("").unwrap().is_empty());
-        let e = parse("1 2 3 4; 1 2 3").unwrap_err();
+        let e = parse("1 2 3 4; 1 2 3").unwrap_err().to_string();
         assert!(e.contains("segment 2") && e.contains("3 numbers"), "{e}");
-        let e = parse("1 2 x 4").unwrap_err();
+        let e = parse("1 2 x 4").unwrap_err().to_string();
         assert!(e.contains("\"x\""), "{e}");
         assert!(parse("1 2 3 inf").is_err());
         assert!(parse("1 2 3 NaN").is_err());

@@ -9,372 +9,126 @@
 //! trace for that step. Before the first step they are sensed at the start pose
 //! with the wheels at rest.
 
-use super::distance_sensor::{memory_params, memory_variables};
+use super::defaults::{fig16, fig16_ref, RULES_FILE};
+use super::memory_vars::{self, memory_params, FRONT_HOLD_DOC, RELEASE_DOC, SIDE_HOLD_DOC};
 use super::obstacles;
-use crate::meta::{ModelInfo, Value, VarType, Variable};
-use crate::model::{Context, Log, Model, ModelError};
-use crate::registry::ModelKind;
+use super::rules::load_rules;
+use super::sim_state::{load_sim, save_sim, SimSnap};
+use crate::meta::info::{DefaultExperiment, ModelInfo, ModelKind};
+use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
+use crate::meta::types::Value;
+use crate::model::{Context, Log, Model, ModelError, StateError};
 use crate::values::Values;
 use robot::controller::NAVIGATION_FCL;
 use robot::kinematics::{KinematicsParams, Pose};
 use robot::position::position_direction;
 use robot::reflex::ReflexParams;
-use robot::robot::{ControllerSpec, RobotConfig, RobotState, Signals};
+use robot::robot::{ControllerSpec, RobotConfig};
 use robot::scenario::Scenario;
 use robot::sensors::SensorParams;
-use robot::sim::{RobotStats, Simulation};
-use std::path::{Path, PathBuf};
+use robot::sim::{SimRobot, Simulation};
+use std::path::PathBuf;
 
-/// Value references.
-pub mod vr {
-    use crate::meta::Vr;
-    /// Start x, cm.
-    pub const X0: Vr = 0;
-    /// Start y, cm.
-    pub const Y0: Vr = 1;
-    /// Start heading, rad.
-    pub const THETA0: Vr = 2;
-    /// Target x, cm.
-    pub const TARGET_X: Vr = 3;
-    /// Target y, cm.
-    pub const TARGET_Y: Vr = 4;
-    /// Wheel base, cm.
-    pub const WHEEL_BASE: Vr = 5;
-    /// Body radius, cm.
-    pub const RADIUS: Vr = 6;
-    /// Ray range, cm.
-    pub const SENSOR_RANGE: Vr = 7;
-    /// Obstacles string.
-    pub const OBSTACLES: Vr = 8;
-    /// FCL text or file name.
-    pub const RULES: Vr = 9;
-    /// Wheel speed limit, cm/s.
-    pub const MAX_WHEEL_SPEED: Vr = 10;
-    /// Memory side hold, cm.
-    pub const SIDE_HOLD: Vr = 11;
-    /// Memory front hold, cm.
-    pub const FRONT_HOLD: Vr = 12;
-    /// Memory release slope.
-    pub const RELEASE: Vr = 13;
-    /// x, cm.
-    pub const X: Vr = 14;
-    /// y, cm.
-    pub const Y: Vr = 15;
-    /// Heading, rad.
-    pub const THETA: Vr = 16;
-    /// dx/dt, cm/s.
-    pub const DX: Vr = 17;
-    /// dy/dt, cm/s.
-    pub const DY: Vr = 18;
-    /// Live left ray, cm.
-    pub const E_LEFT: Vr = 19;
-    /// Live front ray, cm.
-    pub const E_FRONT: Vr = 20;
-    /// Live right ray, cm.
-    pub const E_RIGHT: Vr = 21;
-    /// Remembered left reading, cm.
-    pub const M_LEFT: Vr = 22;
-    /// Remembered front reading, cm.
-    pub const M_FRONT: Vr = 23;
-    /// Remembered right reading, cm.
-    pub const M_RIGHT: Vr = 24;
-    /// Distance to target, cm.
-    pub const DELTA_D: Vr = 25;
-    /// Heading error, rad.
-    pub const DELTA_THETA: Vr = 26;
-    /// Left wheel speed, cm/s.
-    pub const V_LEFT: Vr = 27;
-    /// Right wheel speed, cm/s.
-    pub const V_RIGHT: Vr = 28;
-    /// Within 5 cm of the target (latched).
-    pub const ARRIVED: Vr = 29;
-    /// Collision events so far.
-    pub const COLLISIONS: Vr = 30;
-    /// Minimum clearance so far, cm.
-    pub const MIN_CLEARANCE: Vr = 31;
-    /// Path length so far, cm.
-    pub const PATH_LENGTH: Vr = 32;
+fn start_pose() -> Pose {
+    fig16_ref()
+        .robots
+        .first()
+        .map(|r| r.start)
+        .unwrap_or_default()
+}
+fn x0() -> Value {
+    Value::Real(start_pose().x)
+}
+fn y0() -> Value {
+    Value::Real(start_pose().y)
+}
+fn theta0() -> Value {
+    Value::Real(start_pose().theta)
+}
+fn target_x() -> Value {
+    Value::Real(fig16_ref().target[0])
+}
+fn target_y() -> Value {
+    Value::Real(fig16_ref().target[1])
+}
+fn wheel_base() -> Value {
+    Value::Real(KinematicsParams::default().wheel_base)
+}
+fn radius() -> Value {
+    Value::Real(KinematicsParams::default().radius)
+}
+fn max_wheel_speed() -> Value {
+    Value::Real(KinematicsParams::default().max_wheel_speed)
+}
+fn sensor_range() -> Value {
+    Value::Real(SensorParams::default().range)
+}
+fn obstacles_fig16() -> Value {
+    Value::String(obstacles::format(&fig16_ref().obstacles))
 }
 
-/// The bundled rule file's name in `resources/`.
-pub const RULES_FILE: &str = "navigation.fcl";
-
-/// The parameters a Robot or Formation robot shares (vr offsets differ).
-fn robot_parameters(fig16: &Scenario) -> Vec<Variable> {
-    use vr::*;
-    let start = fig16.robots.first().map(|r| r.start).unwrap_or_default();
-    let k = KinematicsParams::default();
-    let s = SensorParams::default();
-    let mut v = vec![
-        Variable::parameter(X0, "x0", Value::Real(start.x))
-            .unit("cm")
-            .doc("Start x"),
-        Variable::parameter(Y0, "y0", Value::Real(start.y))
-            .unit("cm")
-            .doc("Start y"),
-        Variable::parameter(THETA0, "theta0", Value::Real(start.theta))
-            .unit("rad")
-            .doc("Start heading, from +y, clockwise positive"),
-        Variable::parameter(TARGET_X, "target_x", Value::Real(fig16.target[0]))
-            .unit("cm")
-            .doc("Target x"),
-        Variable::parameter(TARGET_Y, "target_y", Value::Real(fig16.target[1]))
-            .unit("cm")
-            .doc("Target y"),
-        Variable::parameter(WHEEL_BASE, "wheel_base", Value::Real(k.wheel_base))
-            .unit("cm")
-            .doc("Distance between the wheels, l"),
-        Variable::parameter(RADIUS, "radius", Value::Real(k.radius))
-            .unit("cm")
-            .doc("Body radius (collisions)"),
-        Variable::parameter(SENSOR_RANGE, "sensor_range", Value::Real(s.range))
-            .unit("cm")
-            .doc("Ray range"),
-        Variable::parameter(
-            OBSTACLES,
-            "obstacles",
-            Value::String(obstacles::format(&fig16.obstacles)),
-        )
-        .doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
-        Variable::parameter(RULES, "rules", Value::String(RULES_FILE.into()))
-            .doc("Navigation rules: FCL text, or a file name (relative names are in resources/)"),
-        Variable::parameter(
-            MAX_WHEEL_SPEED,
-            "max_wheel_speed",
-            Value::Real(k.max_wheel_speed),
-        )
-        .unit("cm/s")
-        .doc("Wheel speeds are clamped to plus or minus this"),
-    ];
-    v.extend(memory_variables(SIDE_HOLD, FRONT_HOLD, RELEASE));
-    v
+/// A ray group (left, front, right) of `readings`.
+fn group(r: &SimRobot, readings: &[f64], i: usize) -> f64 {
+    r.robot.config().sensors.group(readings)[i]
 }
 
-/// The model's metadata: defaults are fig 16 and the robot crate's defaults.
+crate::variables! {
+    /// The model's variables, in value-reference order: defaults are fig 16 and
+    /// the robot crate's defaults.
+    pub static VARIABLES: [VarDecl<SimRobot>], vr {
+        X0 = parameter("x0", Start::Computed(x0)).unit("cm").doc("Start x"),
+        Y0 = parameter("y0", Start::Computed(y0)).unit("cm").doc("Start y"),
+        THETA0 = parameter("theta0", Start::Computed(theta0)).unit("rad").doc("Start heading, from +y, clockwise positive"),
+        TARGET_X = parameter("target_x", Start::Computed(target_x)).unit("cm").doc("Target x"),
+        TARGET_Y = parameter("target_y", Start::Computed(target_y)).unit("cm").doc("Target y"),
+        WHEEL_BASE = parameter("wheel_base", Start::Computed(wheel_base)).unit("cm").doc("Distance between the wheels, l"),
+        RADIUS = parameter("radius", Start::Computed(radius)).unit("cm").doc("Body radius (collisions)"),
+        SENSOR_RANGE = parameter("sensor_range", Start::Computed(sensor_range)).unit("cm").doc("Ray range"),
+        OBSTACLES = string_parameter("obstacles", obstacles_fig16).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
+        RULES = parameter("rules", Start::String(RULES_FILE)).doc("Navigation rules: FCL text, or a file name (relative names are in resources/)"),
+        MAX_WHEEL_SPEED = parameter("max_wheel_speed", Start::Computed(max_wheel_speed)).unit("cm/s").doc("Wheel speeds are clamped to plus or minus this"),
+        SIDE_HOLD = parameter("side_hold", Start::Computed(memory_vars::side_hold)).unit("cm").doc(SIDE_HOLD_DOC),
+        FRONT_HOLD = parameter("front_hold", Start::Computed(memory_vars::front_hold)).unit("cm").doc(FRONT_HOLD_DOC),
+        RELEASE = parameter("release", Start::Computed(memory_vars::release)).doc(RELEASE_DOC),
+        X = real("x", |r| r.state.pose.x).unit("cm").doc("Position x"),
+        Y = real("y", |r| r.state.pose.y).unit("cm").doc("Position y"),
+        THETA = real("theta", |r| r.state.pose.theta).unit("rad").doc("Heading, from +y, clockwise positive, in (-pi, pi]"),
+        DX = real("dx", |r| r.signals.rates.dx).unit("cm/s").doc("dx/dt during the last step"),
+        DY = real("dy", |r| r.signals.rates.dy).unit("cm/s").doc("dy/dt during the last step"),
+        E_LEFT = real("e_left", |r| group(r, &r.signals.raw, 0)).unit("cm").doc("Live left ray (theta - 30 deg) at the last step's start"),
+        E_FRONT = real("e_front", |r| group(r, &r.signals.raw, 1)).unit("cm").doc("Live front ray at the last step's start"),
+        E_RIGHT = real("e_right", |r| group(r, &r.signals.raw, 2)).unit("cm").doc("Live right ray (theta + 30 deg) at the last step's start"),
+        M_LEFT = real("m_left", |r| group(r, &r.signals.memory, 0)).unit("cm").doc("Left reading after the sensor memory (controller input)"),
+        M_FRONT = real("m_front", |r| group(r, &r.signals.memory, 1)).unit("cm").doc("Front reading after the sensor memory"),
+        M_RIGHT = real("m_right", |r| group(r, &r.signals.memory, 2)).unit("cm").doc("Right reading after the sensor memory"),
+        DELTA_D = real("delta_d", |r| r.signals.bearing.delta_d).unit("cm").doc("Distance to the target at the last step's start"),
+        DELTA_THETA = real("delta_theta", |r| r.signals.bearing.delta_theta).unit("rad").doc("Heading error at the last step's start"),
+        V_LEFT = real("v_left", |r| r.signals.v_left).unit("cm/s").doc("Left wheel speed applied during the last step"),
+        V_RIGHT = real("v_right", |r| r.signals.v_right).unit("cm/s").doc("Right wheel speed applied during the last step"),
+        ARRIVED = boolean("arrived", |r| r.stats.arrived_at.is_some()).doc("The centre has been within 5 cm of the target"),
+        COLLISIONS = integer("collisions", |r| r.stats.collisions() as i32).doc("Collision events so far (a contact lasting several steps counts once)"),
+        // +inf while there is nothing to clear (no obstacles), as in the simulation.
+        MIN_CLEARANCE = real("min_clearance", |r| r.stats.min_clearance).unit("cm").doc("Smallest body-to-obstacle distance so far (+inf without obstacles)"),
+        PATH_LENGTH = real("path_length", |r| r.stats.path_length).unit("cm").doc("Distance travelled so far"),
+    }
+}
+
+/// The model's metadata.
 pub fn info() -> ModelInfo {
-    use vr::*;
-    let fig16 = super::defaults::fig16();
-    let mut variables = robot_parameters(&fig16);
-    let real = |vr, name: &str, unit: &str, doc: &str| {
-        Variable::output(vr, name, VarType::Real)
-            .unit(unit)
-            .doc(doc)
-    };
-    variables.extend([
-        real(X, "x", "cm", "Position x"),
-        real(Y, "y", "cm", "Position y"),
-        real(
-            THETA,
-            "theta",
-            "rad",
-            "Heading, from +y, clockwise positive, in (-pi, pi]",
-        ),
-        real(DX, "dx", "cm/s", "dx/dt during the last step"),
-        real(DY, "dy", "cm/s", "dy/dt during the last step"),
-        real(
-            E_LEFT,
-            "e_left",
-            "cm",
-            "Live left ray (theta - 30 deg) at the last step's start",
-        ),
-        real(
-            E_FRONT,
-            "e_front",
-            "cm",
-            "Live front ray at the last step's start",
-        ),
-        real(
-            E_RIGHT,
-            "e_right",
-            "cm",
-            "Live right ray (theta + 30 deg) at the last step's start",
-        ),
-        real(
-            M_LEFT,
-            "m_left",
-            "cm",
-            "Left reading after the sensor memory (controller input)",
-        ),
-        real(
-            M_FRONT,
-            "m_front",
-            "cm",
-            "Front reading after the sensor memory",
-        ),
-        real(
-            M_RIGHT,
-            "m_right",
-            "cm",
-            "Right reading after the sensor memory",
-        ),
-        real(
-            DELTA_D,
-            "delta_d",
-            "cm",
-            "Distance to the target at the last step's start",
-        ),
-        real(
-            DELTA_THETA,
-            "delta_theta",
-            "rad",
-            "Heading error at the last step's start",
-        ),
-        real(
-            V_LEFT,
-            "v_left",
-            "cm/s",
-            "Left wheel speed applied during the last step",
-        ),
-        real(
-            V_RIGHT,
-            "v_right",
-            "cm/s",
-            "Right wheel speed applied during the last step",
-        ),
-        Variable::output(ARRIVED, "arrived", VarType::Boolean)
-            .doc("The centre has been within 5 cm of the target"),
-        Variable::output(COLLISIONS, "collisions", VarType::Integer)
-            .doc("Collision events so far (a contact lasting several steps counts once)"),
-        real(
-            MIN_CLEARANCE,
-            "min_clearance",
-            "cm",
-            "Smallest body-to-obstacle distance so far (+inf without obstacles)",
-        ),
-        real(
-            PATH_LENGTH,
-            "path_length",
-            "cm",
-            "Distance travelled so far",
-        ),
-    ]);
     ModelInfo {
         model_name: "Robot".into(),
         description:
             "The complete wheeled mobile robot with fuzzy navigation (paper figs 1, 15-17)".into(),
         kind: ModelKind::Robot,
-        variables,
-        default_experiment: crate::meta::DefaultExperiment {
+        variables: resolve(VARIABLES),
+        default_experiment: DefaultExperiment {
             start_time: 0.0,
             stop_time: 120.0,
-            step_size: fig16.dt,
+            step_size: fig16_ref().dt,
         },
         resources: vec![(RULES_FILE.into(), NAVIGATION_FCL.as_bytes().to_vec())],
         guid_seed: String::new(),
     }
-}
-
-/// Resolves the `rules` parameter: FCL text if it contains `FUNCTION_BLOCK`,
-/// else a file name (relative names are looked up in `resources/`).
-/// Returns the text and its origin for diagnostics.
-pub fn load_rules(param: &str, resource_dir: Option<&Path>) -> Result<(String, String), String> {
-    if param.to_ascii_uppercase().contains("FUNCTION_BLOCK") {
-        return Ok((param.to_string(), "rules".to_string()));
-    }
-    let name = param.trim();
-    if name.is_empty() {
-        return Err("rules is empty: give FCL text or a file name".into());
-    }
-    let path = if Path::new(name).is_absolute() {
-        PathBuf::from(name)
-    } else {
-        match resource_dir {
-            Some(d) => d.join(name),
-            None => return Err(format!("rules file {name:?}: no resource directory")),
-        }
-    };
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| format!("rules file {}: {e}", path.display()))?;
-    Ok((text, name.to_string()))
-}
-
-/// `RobotStats`, serializable (for FMU states).
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct StatsState {
-    obstacle_collisions: u32,
-    robot_collisions: u32,
-    in_contact: bool,
-    min_clearance: f64,
-    path_length: f64,
-    arrived_at: Option<f64>,
-}
-
-impl StatsState {
-    /// Copies the simulation's statistics.
-    pub fn from_stats(s: &RobotStats) -> Self {
-        StatsState {
-            obstacle_collisions: s.obstacle_collisions,
-            robot_collisions: s.robot_collisions,
-            in_contact: s.in_contact,
-            min_clearance: s.min_clearance,
-            path_length: s.path_length,
-            arrived_at: s.arrived_at,
-        }
-    }
-
-    /// Back into the simulation's type.
-    pub fn to_stats(&self) -> RobotStats {
-        RobotStats {
-            obstacle_collisions: self.obstacle_collisions,
-            robot_collisions: self.robot_collisions,
-            in_contact: self.in_contact,
-            min_clearance: self.min_clearance,
-            path_length: self.path_length,
-            arrived_at: self.arrived_at,
-        }
-    }
-}
-
-/// One robot's saved state.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct RobotSnap {
-    state: RobotState,
-    stats: StatsState,
-    signals: Signals,
-}
-
-/// The simulation's saved state.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct SimSnap {
-    t: f64,
-    steps: u64,
-    robots: Vec<RobotSnap>,
-}
-
-/// Saves what changes over time in `sim`.
-pub fn save_sim(sim: &Simulation) -> SimSnap {
-    SimSnap {
-        t: sim.t,
-        steps: sim.steps,
-        robots: sim
-            .robots
-            .iter()
-            .map(|r| RobotSnap {
-                state: r.state.clone(),
-                stats: StatsState::from_stats(&r.stats),
-                signals: r.signals.clone(),
-            })
-            .collect(),
-    }
-}
-
-/// Restores a [`save_sim`] snapshot into a simulation of the same scenario.
-pub fn load_sim(sim: &mut Simulation, snap: SimSnap) -> Result<(), String> {
-    if snap.robots.len() != sim.robots.len() {
-        return Err(format!(
-            "state has {} robots, the model {}",
-            snap.robots.len(),
-            sim.robots.len()
-        ));
-    }
-    sim.t = snap.t;
-    sim.steps = snap.steps;
-    for (r, s) in sim.robots.iter_mut().zip(snap.robots) {
-        r.state = s.state;
-        r.stats = s.stats.to_stats();
-        r.signals = s.signals;
-    }
-    Ok(())
 }
 
 /// The Robot model.
@@ -394,9 +148,10 @@ impl RobotModel {
 
     fn scenario(&self, v: &Values) -> Result<Scenario, ModelError> {
         use vr::*;
-        let segs = obstacles::parse(v.string(OBSTACLES)).map_err(ModelError::Error)?;
+        let err = |e: &dyn std::fmt::Display| ModelError::Error(e.to_string());
+        let segs = obstacles::parse(v.string(OBSTACLES)).map_err(|e| err(&e))?;
         let (rules, origin) =
-            load_rules(v.string(RULES), self.resource_dir.as_deref()).map_err(ModelError::Error)?;
+            load_rules(v.string(RULES), self.resource_dir.as_deref()).map_err(|e| err(&e))?;
         let config = RobotConfig {
             kinematics: KinematicsParams {
                 wheel_base: v.real(WHEEL_BASE),
@@ -414,7 +169,7 @@ impl RobotModel {
         };
         // Start from the bundled single-robot scenario, so that fields the robot
         // crate adds to its scenario types keep their defaults, then set all of ours.
-        let mut scenario = super::defaults::fig16();
+        let mut scenario = fig16();
         scenario.name = "Robot".into();
         scenario.t_max = f64::INFINITY;
         scenario.target = [v.real(TARGET_X), v.real(TARGET_Y)];
@@ -431,33 +186,9 @@ impl RobotModel {
     }
 
     fn write(&self, v: &mut Values) {
-        use vr::*;
-        let Some(sim) = &self.sim else { return };
-        let r = &sim.robots[0];
-        let p = r.state.pose;
-        v.set_real(X, p.x);
-        v.set_real(Y, p.y);
-        v.set_real(THETA, p.theta);
-        let s = &r.signals;
-        v.set_real(DX, s.rates.dx);
-        v.set_real(DY, s.rates.dy);
-        let raw = r.robot.config().sensors.group(&s.raw);
-        let mem = r.robot.config().sensors.group(&s.memory);
-        for (i, out) in [E_LEFT, E_FRONT, E_RIGHT].into_iter().enumerate() {
-            v.set_real(out, raw[i]);
+        if let Some(r) = self.sim.as_ref().and_then(|s| s.robots.first()) {
+            write_outputs(VARIABLES, 0, r, v);
         }
-        for (i, out) in [M_LEFT, M_FRONT, M_RIGHT].into_iter().enumerate() {
-            v.set_real(out, mem[i]);
-        }
-        v.set_real(DELTA_D, s.bearing.delta_d);
-        v.set_real(DELTA_THETA, s.bearing.delta_theta);
-        v.set_real(V_LEFT, s.v_left);
-        v.set_real(V_RIGHT, s.v_right);
-        v.set_boolean(ARRIVED, r.stats.arrived_at.is_some());
-        v.set_integer(COLLISIONS, r.stats.collisions() as i32);
-        // +inf while there is nothing to clear (no obstacles), as in the simulation.
-        v.set_real(MIN_CLEARANCE, r.stats.min_clearance);
-        v.set_real(PATH_LENGTH, r.stats.path_length);
     }
 }
 
@@ -513,21 +244,23 @@ impl Model for RobotModel {
         Ok(())
     }
 
-    fn save_state(&self) -> Result<serde_json::Value, String> {
+    fn save_state(&self) -> Result<serde_json::Value, StateError> {
         match &self.sim {
-            Some(sim) => serde_json::to_value(save_sim(sim)).map_err(|e| e.to_string()),
+            Some(sim) => Ok(serde_json::to_value(save_sim(sim))?),
             None => Ok(serde_json::Value::Null),
         }
     }
 
-    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), String> {
+    fn load_state(&mut self, state: serde_json::Value, values: &Values) -> Result<(), StateError> {
         if state.is_null() {
             self.sim = None;
             return Ok(());
         }
-        let snap: SimSnap = serde_json::from_value(state).map_err(|e| e.to_string())?;
-        let scenario = self.scenario(values).map_err(|e| e.message().to_string())?;
-        let mut sim = Simulation::new(&scenario, false)?;
+        let snap: SimSnap = serde_json::from_value(state)?;
+        let scenario = self
+            .scenario(values)
+            .map_err(|e| StateError::Rebuild(e.message().to_string()))?;
+        let mut sim = Simulation::new(&scenario, false).map_err(StateError::Rebuild)?;
         load_sim(&mut sim, snap)?;
         self.sim = Some(sim);
         Ok(())

@@ -21,7 +21,7 @@ pub const OUTPUT_NAMES: [&str; 2] = ["v_left", "v_right"];
 pub const STILL_SLOT_SPEED: f64 = 0.5;
 
 /// The inputs of C1.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct C1Input {
     /// Distance from the follower to its slot, cm.
     pub distance: f64,
@@ -34,7 +34,7 @@ pub struct C1Input {
 }
 
 /// The slot of a follower as seen from the followed robot's (estimated) state.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Slot {
     /// Position of the reference point, cm.
     pub point: [f64; 2],

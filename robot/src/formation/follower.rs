@@ -26,7 +26,7 @@ use crate::kinematics::Pose;
 pub const TRACK_CALM_HOLDS: f64 = 2.0;
 
 /// What C2 steers for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum C2Target {
     /// Always the follower's slot (reference point), as the issue words it.
     Slot,
@@ -109,6 +109,20 @@ pub struct Follower {
     pub stats: FollowerStats,
 }
 
+/// What a follower carries from step to step: everything but its compiled C1
+/// controller and its configuration, so that a run can be saved and restored
+/// into a follower built from the same spec.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct FollowerMemory {
+    link: Link,
+    switch: Switch,
+    slot: Option<Slot>,
+    input: C1Input,
+    trail: Trail,
+    track_gap_cm: f64,
+    stats: FollowerStats,
+}
+
 impl Follower {
     /// Builds a follower of robot index `followed`, whose chain of followed robots
     /// ends at robot index `root` (the leader), with rays of `sensor_range` cm;
@@ -144,6 +158,30 @@ impl Follower {
 
             stats: FollowerStats::default(),
         })
+    }
+
+    /// A copy of the state that changes during a run.
+    pub fn memory(&self) -> FollowerMemory {
+        FollowerMemory {
+            link: self.link.clone(),
+            switch: self.switch.clone(),
+            slot: self.slot,
+            input: self.input,
+            trail: self.trail.clone(),
+            track_gap_cm: self.track_gap_cm,
+            stats: self.stats.clone(),
+        }
+    }
+
+    /// Restores a [`Follower::memory`] copy taken from a follower of the same spec.
+    pub fn restore_memory(&mut self, m: FollowerMemory) {
+        self.link = m.link;
+        self.switch = m.switch;
+        self.slot = m.slot;
+        self.input = m.input;
+        self.trail = m.trail;
+        self.track_gap_cm = m.track_gap_cm;
+        self.stats = m.stats;
     }
 
     /// Index of the followed robot.

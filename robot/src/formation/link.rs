@@ -25,7 +25,7 @@ use super::rng::SplitMix64;
 use std::collections::VecDeque;
 
 /// What the followed robot broadcasts each step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Broadcast {
     /// Sender time stamp (s).
     pub t: f64,
@@ -68,7 +68,7 @@ impl Broadcast {
 }
 
 /// What a follower does with a stale packet.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum DropPolicy {
     /// Dead-reckon the newest packet to now (the default).
     Extrapolate,
@@ -90,7 +90,7 @@ impl DropPolicy {
 }
 
 /// Link parameters.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LinkConfig {
     /// Delay of every delivered packet (s, ≥ 0).
     pub latency_s: f64,
@@ -160,7 +160,7 @@ pub struct Estimate {
 }
 
 /// One directed link from a sender to a receiver.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Link {
     config: LinkConfig,
     rng: SplitMix64,

@@ -12,7 +12,7 @@
 //! The paper uses d = 50 cm and β = 5π/6 (150°): behind the leader and to its right.
 
 /// Where a follower sits relative to the robot it follows.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Offset {
     /// Distance `d` from the followed robot's centre, in cm (non-negative).
     pub distance_cm: f64,

@@ -3,7 +3,7 @@
 
 /// SplitMix64 (Steele, Lea and Flood 2014): 64-bit state, full period, good
 /// enough statistics for packet drops and random test layouts.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct SplitMix64 {
     state: u64,
 }

@@ -18,7 +18,7 @@ pub const SETTLE_S: f64 = 10.0;
 pub const REGROUP_CM: f64 = 5.0;
 
 /// Running sums of one follower.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct FollowerStats {
     c1_sum_sq: f64,
     c1_n: u64,

@@ -27,7 +27,7 @@
 //! avoidance flag drops for one step, does not make the follower chatter.
 
 /// The controller a follower is driven by.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
     /// C1: the formation controller keeps the slot.
     Formation = 1,
@@ -43,7 +43,7 @@ impl Mode {
 }
 
 /// Thresholds of the switching rule.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SwitchConfig {
     /// Enter C2 when any own ray reads strictly less than this (cm).
     pub enter_cm: f64,
@@ -103,7 +103,7 @@ impl SwitchConfig {
 }
 
 /// The switch state of one follower.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Switch {
     config: SwitchConfig,
     mode: Mode,

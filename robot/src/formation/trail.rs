@@ -16,7 +16,7 @@
 //! no longer be reproducible to the last digits from a slightly different step.
 
 /// A recorded track.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Trail {
     /// `[x, y, s]`: position (cm) and arc length from the first point (cm).
     points: Vec<[f64; 3]>,

@@ -8,8 +8,9 @@
 //! right without any parameter set. Only connected variables are connectors, so
 //! PositionDirection's `target_x`/`target_y` keep their start values.
 
-use crate::meta::ModelInfo;
-use crate::xml::escape;
+use crate::error::PackError;
+use crate::escape::escape;
+use fmu::meta::{format_real, ModelInfo};
 use std::io::Write;
 use std::path::Path;
 use zip::write::SimpleFileOptions;
@@ -45,6 +46,52 @@ pub const ROBOT_CONNECTIONS: [Connection<'static>; 15] = [
     ("controller", "v_right", "sensor", "v_right"),
 ];
 
+/// One component's `<ssd:Component>` with exactly its connected variables as connectors.
+fn component(
+    x: &mut String,
+    c: &Component<'_>,
+    connections: &[Connection<'_>],
+) -> Result<(), PackError> {
+    let mut used: Vec<(&str, &str)> = Vec::new();
+    for &(se, sc, ee, ec) in connections {
+        if se == c.name && !used.contains(&(sc, "output")) {
+            used.push((sc, "output"));
+        }
+        if ee == c.name && !used.contains(&(ec, "input")) {
+            used.push((ec, "input"));
+        }
+    }
+    x.push_str(&format!(
+        "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n        <ssd:Connectors>\n",
+        escape(c.name),
+        escape(&c.info.model_name)
+    ));
+    for (var, kind) in used {
+        let v = c
+            .info
+            .by_name(var)
+            .ok_or_else(|| PackError::UnknownVariable {
+                component: c.name.to_string(),
+                model: c.info.model_name.clone(),
+                var: var.to_string(),
+            })?;
+        if v.causality.xml_name() != kind {
+            return Err(PackError::WrongKind {
+                component: c.name.to_string(),
+                var: var.to_string(),
+                kind: kind.to_string(),
+            });
+        }
+        x.push_str(&format!(
+            "          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:{}/></ssd:Connector>\n",
+            escape(var),
+            v.ty.xml_name()
+        ));
+    }
+    x.push_str("        </ssd:Connectors>\n      </ssd:Component>\n");
+    Ok(())
+}
+
 /// The SystemStructure.ssd text. Each component lists exactly its connected
 /// variables as connectors; every connection must name existing variables.
 pub fn system_structure(
@@ -52,7 +99,7 @@ pub fn system_structure(
     components: &[Component<'_>],
     connections: &[Connection<'_>],
     stop_time: f64,
-) -> Result<String, String> {
+) -> Result<String, PackError> {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
@@ -67,40 +114,13 @@ pub fn system_structure(
         escape(name)
     ));
     for c in components {
-        let mut used: Vec<(&str, &str)> = Vec::new();
-        for &(se, sc, ee, ec) in connections {
-            if se == c.name && !used.contains(&(sc, "output")) {
-                used.push((sc, "output"));
-            }
-            if ee == c.name && !used.contains(&(ec, "input")) {
-                used.push((ec, "input"));
-            }
-        }
-        x.push_str(&format!(
-            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n        <ssd:Connectors>\n",
-            escape(c.name),
-            escape(&c.info.model_name)
-        ));
-        for (var, kind) in used {
-            let v = c.info.by_name(var).ok_or_else(|| {
-                format!("{}: {} has no variable {var}", c.name, c.info.model_name)
-            })?;
-            if v.causality.xml_name() != kind {
-                return Err(format!("{}.{var} is not an {kind}", c.name));
-            }
-            x.push_str(&format!(
-                "          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:{}/></ssd:Connector>\n",
-                escape(var),
-                v.ty.xml_name()
-            ));
-        }
-        x.push_str("        </ssd:Connectors>\n      </ssd:Component>\n");
+        component(&mut x, c, connections)?;
     }
     x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
     for &(se, sc, ee, ec) in connections {
         for e in [se, ee] {
             if !components.iter().any(|c| c.name == e) {
-                return Err(format!("connection names unknown element {e}"));
+                return Err(PackError::UnknownElement(e.to_string()));
             }
         }
         x.push_str(&format!(
@@ -114,7 +134,7 @@ pub fn system_structure(
     x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
     x.push_str(&format!(
         "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{}\"/>\n",
-        crate::meta::format_real(stop_time)
+        format_real(stop_time)
     ));
     x.push_str("</ssd:SystemStructureDescription>\n");
     Ok(x)
@@ -127,17 +147,16 @@ pub fn write_ssp(
     ssd: &str,
     components: &[Component<'_>],
     fmu_dir: &Path,
-) -> Result<(), String> {
-    let io = |e: std::io::Error| format!("{}: {e}", path.display());
-    let zerr = |e: zip::result::ZipError| format!("{}: {e}", path.display());
-    let file = std::fs::File::create(path).map_err(io)?;
+) -> Result<(), PackError> {
+    let (io, zerr) = (PackError::io(path), PackError::zip(path));
+    let file = std::fs::File::create(path).map_err(&io)?;
     let mut z = zip::ZipWriter::new(file);
     let o = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    z.start_file("SystemStructure.ssd", o).map_err(zerr)?;
-    z.write_all(ssd.as_bytes()).map_err(io)?;
-    z.add_directory("resources/", o).map_err(zerr)?;
+    z.start_file("SystemStructure.ssd", o).map_err(&zerr)?;
+    z.write_all(ssd.as_bytes()).map_err(&io)?;
+    z.add_directory("resources/", o).map_err(&zerr)?;
     let mut done: Vec<&str> = Vec::new();
     for c in components {
         if done.contains(&c.info.model_name.as_str()) {
@@ -145,11 +164,11 @@ pub fn write_ssp(
         }
         done.push(&c.info.model_name);
         let src = fmu_dir.join(format!("{}.fmu", c.info.model_name));
-        let data = std::fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
+        let data = std::fs::read(&src).map_err(PackError::io(&src))?;
         z.start_file(format!("resources/{}.fmu", c.info.model_name), o)
-            .map_err(zerr)?;
-        z.write_all(&data).map_err(io)?;
+            .map_err(&zerr)?;
+        z.write_all(&data).map_err(&io)?;
     }
-    z.finish().map_err(zerr)?;
+    z.finish().map_err(&zerr)?;
     Ok(())
 }

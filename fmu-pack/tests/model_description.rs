@@ -14,11 +14,11 @@ fn dir() -> PathBuf {
 #[test]
 fn checked_in_model_descriptions_are_current() {
     let update = std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some();
-    let models = fmu::package::packed_models().expect("every model builds its metadata");
+    let models = fmu_pack::packed_models().expect("every model builds its metadata");
     assert!(models.len() >= 4);
     let mut stale = Vec::new();
     for info in &models {
-        let xml = fmu::xml::model_description(info, &info.model_name);
+        let xml = fmu_pack::model_description::model_description(info, &info.model_name);
         let path = dir().join(format!("{}.xml", info.model_name));
         if update {
             std::fs::create_dir_all(dir()).unwrap();
@@ -29,13 +29,13 @@ fn checked_in_model_descriptions_are_current() {
     }
     assert!(
         stale.is_empty(),
-        "stale modelDescription files (regenerate with UPDATE_MODEL_DESCRIPTIONS=1 cargo test -p fmu --test model_description): {stale:?}"
+        "stale modelDescription files (regenerate with UPDATE_MODEL_DESCRIPTIONS=1 cargo test -p fmu-pack --test model_description): {stale:?}"
     );
 }
 
 #[test]
 fn metadata_is_consistent_and_guids_are_distinct() {
-    let models = fmu::package::packed_models().unwrap();
+    let models = fmu_pack::packed_models().unwrap();
     let mut guids = std::collections::HashSet::new();
     for info in &models {
         info.check()
@@ -62,11 +62,11 @@ fn metadata_is_consistent_and_guids_are_distinct() {
 
 #[test]
 fn every_unit_used_is_declared() {
-    for info in fmu::package::packed_models().unwrap() {
+    for info in fmu_pack::packed_models().unwrap() {
         for v in &info.variables {
             if let Some(u) = &v.unit {
                 assert!(
-                    fmu::xml::UNITS.iter().any(|(n, _)| n == u),
+                    fmu::meta::UNITS.iter().any(|(n, _)| n == u),
                     "{}.{} uses undeclared unit {u}",
                     info.model_name,
                     v.name

@@ -1,0 +1,68 @@
+//! What `wmr pack` writes: the six FMUs and `Robot.ssp`.
+
+use crate::archive::write_fmu;
+use crate::error::PackError;
+use crate::ssp::{system_structure, write_ssp, Component, ROBOT_CONNECTIONS};
+use fmu::meta::ModelInfo;
+use fmu::models::fuzzy_controller;
+use std::path::{Path, PathBuf};
+
+/// The models `wmr pack` writes, in order: the built-in ones, then the
+/// FuzzyController made from the bundled navigation rules.
+pub fn packed_models() -> Result<Vec<ModelInfo>, PackError> {
+    let mut models = fmu::registry::builtin_models();
+    models.push(fuzzy_controller::info(
+        fuzzy_controller::DEFAULT_NAME,
+        fmu::models::defaults::RULES_FILE,
+        robot::controller::NAVIGATION_FCL,
+    )?);
+    Ok(models)
+}
+
+/// Writes every packed model as `<out>/<Model>.fmu` with `library` (the bytes of
+/// `libfmu.so`) as its binary; returns the paths.
+pub fn write_packed_fmus(out: &Path, library: &[u8]) -> Result<Vec<PathBuf>, PackError> {
+    std::fs::create_dir_all(out).map_err(PackError::io(out))?;
+    let mut written = Vec::new();
+    for info in packed_models()? {
+        let p = out.join(format!("{}.fmu", info.model_name));
+        write_fmu(&p, &info, &info.model_name, library)?;
+        written.push(p);
+    }
+    Ok(written)
+}
+
+/// Writes the six FMUs and `Robot.ssp` into `out`; returns the paths.
+pub fn pack_all(out: &Path, library: &[u8]) -> Result<Vec<PathBuf>, PackError> {
+    let mut written = write_packed_fmus(out, library)?;
+    let models = packed_models()?;
+    let find = |name: &str| {
+        models
+            .iter()
+            .find(|m| m.model_name == name)
+            .ok_or_else(|| PackError::MissingModel(name.to_string()))
+    };
+    let components = [
+        Component {
+            name: "kinematics",
+            info: find("Kinematics")?,
+        },
+        Component {
+            name: "sensor",
+            info: find("DistanceSensor")?,
+        },
+        Component {
+            name: "position",
+            info: find("PositionDirection")?,
+        },
+        Component {
+            name: "controller",
+            info: find(fuzzy_controller::DEFAULT_NAME)?,
+        },
+    ];
+    let ssd = system_structure("Robot", &components, &ROBOT_CONNECTIONS, 120.0)?;
+    let ssp = out.join("Robot.ssp");
+    write_ssp(&ssp, &ssd, &components, out)?;
+    written.push(ssp);
+    Ok(written)
+}
