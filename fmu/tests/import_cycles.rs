@@ -1,7 +1,7 @@
 //! No import circles among the files of `fmu` and `fmu-pack`: every `use` (and
 //! every `crate::`/`super::` path in code) is resolved to the file of the module
 //! it names, and the resulting file graph must have no cycle. (`mod x;`
-//! declarations are not uses.)
+//! declarations are not uses; a re-export `pub use x::Y` in a parent is.)
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -61,7 +61,9 @@ fn expand(tree: &str) -> Vec<String> {
 }
 
 /// The paths a file names: its `use` trees, and `crate::`/`super::` paths in code.
+/// A trailing `#[cfg(test)] mod tests` is left out (its `super` is the file itself).
 fn paths(text: &str) -> Vec<String> {
+    let text = text.split("#[cfg(test)]").next().unwrap_or("");
     let code: String = text
         .lines()
         .filter(|l| !l.trim_start().starts_with("//"))
