@@ -152,15 +152,57 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     }
 }
 
+/// Why `fmi2Instantiate` returns NULL (logged through the master's logger).
+#[derive(Debug, thiserror::Error)]
+pub enum InstantiateError {
+    /// No instance name.
+    #[error("instanceName is NULL or empty")]
+    NoName,
+    /// Model exchange or an unknown type.
+    #[error("{0} is not supported: this FMU is co-simulation only")]
+    NotCoSimulation(String),
+    /// No GUID.
+    #[error("fmuGUID is NULL")]
+    NoGuid,
+    /// No resource location.
+    #[error("fmuResourceLocation is NULL")]
+    NoLocation,
+    /// An unusable resource location.
+    #[error(transparent)]
+    Location(#[from] super::resource::ResourceError),
+    /// No model serves the GUID (with what is wrong with the resources, if anything).
+    #[error("{source}{context}")]
+    Resolve {
+        /// Why.
+        source: crate::registry::ResolveError,
+        /// ` (resource directory … is missing)` or empty.
+        context: String,
+    },
+    /// The model reads resources and there are none.
+    #[error("{model}: resource directory {} does not exist", dir.display())]
+    NoResources {
+        /// The model.
+        model: String,
+        /// The directory named.
+        dir: std::path::PathBuf,
+    },
+    /// The model cannot be created.
+    #[error(transparent)]
+    Model(#[from] crate::models::fuzzy_controller::FclError),
+    /// The memory callbacks are missing.
+    #[error("allocateMemory and freeMemory must not be NULL")]
+    NoMemoryCallbacks,
+}
+
 fn instantiate(
     name: Option<String>,
     fmu_type: Fmi2Type,
     guid: Option<String>,
     location: Option<String>,
     logger: Logger,
-) -> Result<Box<Instance>, String> {
+) -> Result<Box<Instance>, InstantiateError> {
     let Some(name) = name.filter(|n| !n.is_empty()) else {
-        return Err("instanceName is NULL or empty".into());
+        return Err(InstantiateError::NoName);
     };
     if fmu_type != FMI2_CO_SIMULATION {
         let what = if fmu_type == FMI2_MODEL_EXCHANGE {
@@ -168,48 +210,32 @@ fn instantiate(
         } else {
             format!("fmuType {fmu_type}")
         };
-        return Err(format!(
-            "{what} is not supported: this FMU is co-simulation only"
-        ));
+        return Err(InstantiateError::NotCoSimulation(what));
     }
     let Some(guid) = guid else {
-        return Err("fmuGUID is NULL".into());
+        return Err(InstantiateError::NoGuid);
     };
-    let dir = match location.as_deref() {
-        None => Err("fmuResourceLocation is NULL".to_string()),
-        Some(uri) => super::resource::resource_dir(uri),
-    };
-    if let Err(why) = &dir {
-        return Err(why.clone());
-    }
-    let dir_ok = dir.as_ref().ok().filter(|d| d.is_dir()).cloned();
-    let proto = match crate::registry::resolve(&guid, dir_ok.as_deref()) {
-        Ok(p) => p,
-        Err(e) => {
-            let e = match &dir {
-                Err(why) => format!("{e} ({why})"),
-                Ok(d) if dir_ok.is_none() => {
-                    format!("{e} (resource directory {} is missing)", d.display())
-                }
-                Ok(_) => e.to_string(),
-            };
-            return Err(e);
-        }
-    };
-    let info = &proto.info;
-    if crate::registry::needs_resources(info) && dir_ok.is_none() {
-        let why = match dir {
-            Err(why) => why,
-            Ok(d) => format!("resource directory {} does not exist", d.display()),
+    let uri = location.ok_or(InstantiateError::NoLocation)?;
+    let dir = super::resource::resource_dir(&uri)?;
+    let dir_ok = Some(&dir).filter(|d| d.is_dir()).cloned();
+    let proto = crate::registry::resolve(&guid, dir_ok.as_deref()).map_err(|source| {
+        let context = if dir_ok.is_none() {
+            format!(" (resource directory {} is missing)", dir.display())
+        } else {
+            String::new()
         };
-        return Err(format!("{}: {why}", info.model_name));
+        InstantiateError::Resolve { source, context }
+    })?;
+    if crate::registry::needs_resources(&proto.info) && dir_ok.is_none() {
+        return Err(InstantiateError::NoResources {
+            model: proto.info.model_name.clone(),
+            dir,
+        });
     }
     let ctx = Context {
         resource_dir: dir_ok,
     };
-    Instance::new(&name, proto, ctx, logger)
-        .map(Box::new)
-        .map_err(|e| e.to_string())
+    Ok(Box::new(Instance::new(&name, proto, ctx, logger)?))
 }
 
 /// `fmi2Instantiate`: NULL (with the reason logged) for a wrong GUID, model
@@ -253,7 +279,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     );
     let r = catch_unwind(AssertUnwindSafe(|| {
         if f.allocate_memory.is_none() || f.free_memory.is_none() {
-            return Err("allocateMemory and freeMemory must not be NULL".to_string());
+            return Err(InstantiateError::NoMemoryCallbacks);
         }
         instantiate(name, fmu_type, guid, location, logger)
     }));
@@ -510,7 +536,7 @@ unsafe fn set_values<T: Copy>(
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    convert: impl Fn(T) -> Result<Value, String>,
+    convert: impl Fn(T) -> Result<Value, Fail>,
 ) -> Fmi2Status {
     // SAFETY: handle and array contracts of the public setters.
     unsafe {
@@ -519,7 +545,7 @@ unsafe fn set_values<T: Copy>(
             let vals = slice(value, nvr, "value")?;
             let mut converted = Vec::with_capacity(nvr);
             for &v in vals {
-                converted.push(convert(v).map_err(Fail::error)?);
+                converted.push(convert(v)?);
             }
             inst.set(func, ty, vrs, converted)
         })
@@ -601,7 +627,7 @@ pub unsafe extern "C" fn fmi2SetString(
         set_values(c, "fmi2SetString", VarType::String, vr, nvr, value, |p| {
             text(p)
                 .map(Value::String)
-                .ok_or_else(|| "a string value is NULL or not UTF-8".to_string())
+                .ok_or_else(|| Fail::error("a string value is NULL or not UTF-8"))
         })
     }
 }

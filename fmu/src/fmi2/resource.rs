@@ -5,21 +5,57 @@
 
 use std::path::PathBuf;
 
+/// Why a resource location names no local directory.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ResourceError {
+    /// Not a URI.
+    #[error("resource location {uri:?}: {source}")]
+    Parse {
+        /// The location.
+        uri: String,
+        /// The parser's complaint.
+        source: url::ParseError,
+    },
+    /// Another scheme than `file:`.
+    #[error("resource location {uri:?}: only file: URIs are supported, not {scheme}:")]
+    Scheme {
+        /// The location.
+        uri: String,
+        /// Its scheme.
+        scheme: String,
+    },
+    /// A remote host.
+    #[error("resource location {uri:?}: remote host {host:?} is not supported")]
+    Remote {
+        /// The location.
+        uri: String,
+        /// The host.
+        host: String,
+    },
+    /// Not a local path.
+    #[error("resource location {0:?} is not a local path")]
+    NotLocal(String),
+}
+
 /// The directory named by a resource-location URI, or why it names none.
-pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
-    let parsed = url::Url::parse(uri).map_err(|e| format!("resource location {uri:?}: {e}"))?;
+pub fn resource_dir(uri: &str) -> Result<PathBuf, ResourceError> {
+    let parsed = url::Url::parse(uri).map_err(|source| ResourceError::Parse {
+        uri: uri.to_string(),
+        source,
+    })?;
     if parsed.scheme() != "file" {
-        return Err(format!(
-            "resource location {uri:?}: only file: URIs are supported, not {}:",
-            parsed.scheme()
-        ));
+        return Err(ResourceError::Scheme {
+            uri: uri.to_string(),
+            scheme: parsed.scheme().to_string(),
+        });
     }
     match parsed.host_str() {
         None | Some("") | Some("localhost") => {}
         Some(h) => {
-            return Err(format!(
-                "resource location {uri:?}: remote host {h:?} is not supported"
-            ))
+            return Err(ResourceError::Remote {
+                uri: uri.to_string(),
+                host: h.to_string(),
+            })
         }
     }
     // `to_file_path` refuses non-local hosts, so map localhost to none first.
@@ -27,7 +63,7 @@ pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
     let _ = local.set_host(None);
     local
         .to_file_path()
-        .map_err(|()| format!("resource location {uri:?} is not a local path"))
+        .map_err(|()| ResourceError::NotLocal(uri.to_string()))
 }
 
 #[cfg(test)]

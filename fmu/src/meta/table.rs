@@ -9,7 +9,7 @@
 //!
 //! A new output is one line: name, type (by its getter), unit, description.
 
-use super::types::{Causality, Initial, Value, VarType, Variability, Vr};
+use super::types::{Causality, Value, VarType, Variability, Vr};
 use super::variable::Variable;
 use crate::values::Values;
 
@@ -85,11 +85,7 @@ impl<S> VarDecl<S> {
         start: Start,
         get: Get<S>,
     ) -> Self {
-        let variability = match (causality, ty) {
-            (Causality::Parameter | Causality::CalculatedParameter, _) => Variability::Fixed,
-            (_, VarType::Real) => Variability::Continuous,
-            _ => Variability::Discrete,
-        };
+        let variability = causality.default_variability(ty);
         VarDecl {
             name,
             ty,
@@ -198,13 +194,7 @@ impl<S> VarDecl<S> {
 
     /// The resolved variable at value reference `vr`, named `name`.
     pub fn variable(&self, vr: Vr, name: String, description: String) -> Variable {
-        let initial = match self.causality {
-            Causality::Parameter => Some(Initial::Exact),
-            Causality::Input => None,
-            Causality::Output | Causality::CalculatedParameter | Causality::Local => {
-                Some(Initial::Calculated)
-            }
-        };
+        let initial = self.causality.default_initial();
         Variable {
             vr,
             name,

@@ -60,6 +60,29 @@ impl Causality {
     }
 }
 
+impl Causality {
+    /// The variability of a variable of this causality and type unless declared
+    /// otherwise: parameters are fixed, other Reals continuous, the rest discrete.
+    pub const fn default_variability(self, ty: VarType) -> Variability {
+        match (self, ty) {
+            (Causality::Parameter | Causality::CalculatedParameter, _) => Variability::Fixed,
+            (_, VarType::Real) => Variability::Continuous,
+            _ => Variability::Discrete,
+        }
+    }
+
+    /// The `initial` attribute written for this causality (none for inputs).
+    pub const fn default_initial(self) -> Option<Initial> {
+        match self {
+            Causality::Parameter => Some(Initial::Exact),
+            Causality::Input => None,
+            Causality::Output | Causality::CalculatedParameter | Causality::Local => {
+                Some(Initial::Calculated)
+            }
+        }
+    }
+}
+
 /// FMI variability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Variability {

@@ -32,18 +32,8 @@ pub struct Variable {
 
 impl Variable {
     fn new(vr: Vr, name: &str, start: Option<Value>, ty: VarType, causality: Causality) -> Self {
-        let variability = match (causality, ty) {
-            (Causality::Parameter | Causality::CalculatedParameter, _) => Variability::Fixed,
-            (_, VarType::Real) => Variability::Continuous,
-            _ => Variability::Discrete,
-        };
-        let initial = match causality {
-            Causality::Parameter => Some(Initial::Exact),
-            Causality::Input => None,
-            Causality::Output | Causality::CalculatedParameter | Causality::Local => {
-                Some(Initial::Calculated)
-            }
-        };
+        let variability = causality.default_variability(ty);
+        let initial = causality.default_initial();
         Variable {
             vr,
             name: name.to_string(),

@@ -82,15 +82,15 @@ pub struct DistanceSensor {
 
 impl DistanceSensor {
     /// The map, sensor and memory parameters the values describe.
-    fn build(v: &Values) -> Result<(ObstacleMap, SensorParams, MemoryParams), String> {
-        let segs = obstacles::parse(v.string(vr::OBSTACLES)).map_err(|e| e.to_string())?;
+    fn build(v: &Values) -> Result<(ObstacleMap, SensorParams, MemoryParams), ModelError> {
+        let segs = obstacles::parse(v.string(vr::OBSTACLES))
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         let sensors = SensorParams {
             range: v.real(vr::SENSOR_RANGE),
             ..SensorParams::default()
         };
-        sensors.validate()?;
-        let memory = memory_params(v, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)
-            .map_err(|e| e.message().to_string())?;
+        sensors.validate().map_err(ModelError::Error)?;
+        let memory = memory_params(v, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)?;
         Ok((ObstacleMap::new(segs), sensors, memory))
     }
 
@@ -138,22 +138,16 @@ impl DistanceSensor {
 
 impl Model for DistanceSensor {
     fn initialize(&mut self, v: &mut Values, _log: &mut Log) -> Result<(), ModelError> {
-        let segs = obstacles::parse(v.string(vr::OBSTACLES))
-            .map_err(|e| ModelError::Error(e.to_string()))?;
-        let sensors = SensorParams {
-            range: v.real(vr::SENSOR_RANGE),
-            ..SensorParams::default()
-        };
-        sensors.validate().map_err(ModelError::Error)?;
-        self.memory = memory_params(v, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)?;
+        let (map, sensors, memory) = Self::build(v)?;
+        // The memory starts from the first reading, as the robot's does.
         self.state = SensorState {
             memory: MemoryState::new(sensors.count(), sensors.range),
             travel: 0.0,
         };
         self.sensors = sensors;
-        self.map = Some(ObstacleMap::new(segs));
+        self.memory = memory;
+        self.map = Some(map);
         self.measure(v, true);
-        // The memory starts from the first reading, as the robot's does.
         Ok(())
     }
 
