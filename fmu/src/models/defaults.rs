@@ -5,7 +5,6 @@
 
 use crate::meta::info::DefaultExperiment;
 use robot::scenario::Scenario;
-use std::sync::OnceLock;
 
 /// `scenarios/fig16.toml`, compiled in.
 pub const FIG16_TOML: &str = include_str!("../../../scenarios/fig16.toml");
@@ -30,26 +29,17 @@ fn parse(text: &str, name: &str) -> Scenario {
         .unwrap_or_else(|e| panic!("the bundled {name} does not parse: {e}"))
 }
 
-/// The fig 16 scenario, parsed once: the default of the single-robot FMUs.
-pub fn fig16_ref() -> &'static Scenario {
-    static S: OnceLock<Scenario> = OnceLock::new();
-    S.get_or_init(|| parse(FIG16_TOML, "scenarios/fig16.toml"))
-}
+// No process-wide caches here: the library is dlopen'ed and dlclose'd by masters,
+// and a static that owns heap memory would be lost at every dlclose.
 
-/// A copy of the fig 16 scenario.
+/// The fig 16 scenario: the default of the single-robot FMUs.
 pub fn fig16() -> Scenario {
-    fig16_ref().clone()
+    parse(FIG16_TOML, "scenarios/fig16.toml")
 }
 
-/// The fig 19 scenario, parsed once: the default formation.
-pub fn fig19_ref() -> &'static Scenario {
-    static S: OnceLock<Scenario> = OnceLock::new();
-    S.get_or_init(|| parse(FIG19_TOML, "scenarios/fig19.toml"))
-}
-
-/// A copy of the fig 19 scenario.
+/// The fig 19 scenario: the default formation.
 pub fn fig19() -> Scenario {
-    fig19_ref().clone()
+    parse(FIG19_TOML, "scenarios/fig19.toml")
 }
 
 #[cfg(test)]

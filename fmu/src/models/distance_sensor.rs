@@ -1,7 +1,7 @@
 //! `DistanceSensor`: three rays (−30°, 0, +30°) against segment obstacles, plus
 //! the sensor memory the robot puts in front of its controller.
 
-use super::defaults::{fig16_ref, ROBOT_EXPERIMENT};
+use super::defaults::{fig16, ROBOT_EXPERIMENT};
 use super::memory_vars::{self, memory_params, FRONT_HOLD_DOC, RELEASE_DOC, SIDE_HOLD_DOC};
 use super::obstacles;
 use crate::meta::info::{ModelInfo, ModelKind};
@@ -22,7 +22,7 @@ pub struct Readings {
 }
 
 fn fig16_obstacles() -> Value {
-    Value::String(obstacles::format(&fig16_ref().obstacles))
+    Value::String(obstacles::format(&fig16().obstacles))
 }
 
 fn default_range() -> Value {

@@ -10,7 +10,7 @@
 //! size at any simulated time, restored into a simulation rebuilt from the
 //! parameters without replaying the run.
 
-use super::defaults::{fig19, fig19_ref, RULES_FILE};
+use super::defaults::{fig19, RULES_FILE};
 use super::obstacles;
 use super::sim_state::{load_sim, save_sim, SimSnap};
 use crate::meta::info::{DefaultExperiment, ModelInfo, ModelKind};
@@ -42,13 +42,13 @@ pub struct RobotOut {
 }
 
 fn target_x() -> Value {
-    Value::Real(fig19_ref().target[0])
+    Value::Real(fig19().target[0])
 }
 fn target_y() -> Value {
-    Value::Real(fig19_ref().target[1])
+    Value::Real(fig19().target[1])
 }
 fn obstacles_fig19() -> Value {
-    Value::String(obstacles::format(&fig19_ref().obstacles))
+    Value::String(obstacles::format(&fig19().obstacles))
 }
 
 crate::variables! {
@@ -216,8 +216,8 @@ fn layout(scenario: &Scenario) -> (Vec<Variable>, Vec<RobotLayout>) {
 
 /// The model's metadata (fig 19's robots, defaults and obstacles).
 pub fn info() -> ModelInfo {
-    let scenario = fig19_ref();
-    let (variables, _) = layout(scenario);
+    let scenario = fig19();
+    let (variables, _) = layout(&scenario);
     ModelInfo {
         model_name: "Formation".into(),
         description: "Leader-follower formation (paper section 4.3, fig 19)".into(),
@@ -242,7 +242,7 @@ pub struct FormationModel {
 impl FormationModel {
     /// A new, uninitialized model.
     pub fn new(_ctx: &Context) -> Self {
-        let (_, robots) = layout(fig19_ref());
+        let (_, robots) = layout(&fig19());
         FormationModel { robots, sim: None }
     }
 

@@ -9,7 +9,7 @@
 //! trace for that step. Before the first step they are sensed at the start pose
 //! with the wheels at rest.
 
-use super::defaults::{fig16, fig16_ref, RULES_FILE};
+use super::defaults::{fig16, RULES_FILE};
 use super::memory_vars::{self, memory_params, FRONT_HOLD_DOC, RELEASE_DOC, SIDE_HOLD_DOC};
 use super::obstacles;
 use super::rules::load_rules;
@@ -30,11 +30,7 @@ use robot::sim::{SimRobot, Simulation};
 use std::path::PathBuf;
 
 fn start_pose() -> Pose {
-    fig16_ref()
-        .robots
-        .first()
-        .map(|r| r.start)
-        .unwrap_or_default()
+    fig16().robots.first().map(|r| r.start).unwrap_or_default()
 }
 fn x0() -> Value {
     Value::Real(start_pose().x)
@@ -46,10 +42,10 @@ fn theta0() -> Value {
     Value::Real(start_pose().theta)
 }
 fn target_x() -> Value {
-    Value::Real(fig16_ref().target[0])
+    Value::Real(fig16().target[0])
 }
 fn target_y() -> Value {
-    Value::Real(fig16_ref().target[1])
+    Value::Real(fig16().target[1])
 }
 fn wheel_base() -> Value {
     Value::Real(KinematicsParams::default().wheel_base)
@@ -64,7 +60,7 @@ fn sensor_range() -> Value {
     Value::Real(SensorParams::default().range)
 }
 fn obstacles_fig16() -> Value {
-    Value::String(obstacles::format(&fig16_ref().obstacles))
+    Value::String(obstacles::format(&fig16().obstacles))
 }
 
 /// A ray group (left, front, right) of `readings`.
@@ -124,7 +120,7 @@ pub fn info() -> ModelInfo {
         default_experiment: DefaultExperiment {
             start_time: 0.0,
             stop_time: 120.0,
-            step_size: fig16_ref().dt,
+            step_size: fig16().dt,
         },
         resources: vec![(RULES_FILE.into(), NAVIGATION_FCL.as_bytes().to_vec())],
         guid_seed: String::new(),
