@@ -31,13 +31,14 @@ fn export(args: &Args) -> Result<(), String> {
             fmu_embed::HOW_BUILT
         );
     }
-    fmu::package::export_fcl(
+    fmu_pack::export_fcl(
         &text,
         &args.rules,
         &args.output,
         args.model_name.as_deref(),
         &lib,
     )
+    .map_err(|e| e.to_string())
 }
 
 /// Runs the command: exit 0 with the FMU's path on stdout, 1 on any error.

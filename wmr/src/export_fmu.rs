@@ -27,7 +27,7 @@ pub fn export(rules: &Path, output: &Path, model_name: Option<&str>) -> Result<(
         .map_err(|e| format!("cannot read {}: {e}", rules.display()))?;
     let lib = fmu_embed::library().map_err(|e| e.to_string())?;
     crate::pack::warn_if_not_portable();
-    fmu::package::export_fcl(&text, rules, output, model_name, &lib)
+    fmu_pack::export_fcl(&text, rules, output, model_name, &lib).map_err(|e| e.to_string())
 }
 
 /// Runs the command.

@@ -20,7 +20,7 @@ pub struct Args {
 pub fn pack(out: &std::path::Path) -> Result<Vec<PathBuf>, String> {
     let lib = fmu_embed::library().map_err(|e| e.to_string())?;
     warn_if_not_portable();
-    fmu::package::pack_all(out, &lib)
+    fmu_pack::pack_all(out, &lib).map_err(|e| e.to_string())
 }
 
 /// Says on stderr when the embedded library needs the build machine's glibc.

@@ -87,7 +87,7 @@ mod python {
     /// The models `wmr pack` writes (Robot, Formation, Kinematics, DistanceSensor,
     /// PositionDirection, FuzzyController).
     fn packed_models() -> Vec<String> {
-        fmu::package::packed_models()
+        fmu_pack::packed_models()
             .expect("model metadata")
             .into_iter()
             .map(|m| m.model_name)

@@ -9,7 +9,7 @@ use super::instance::{Fail, Instance, Snapshot, MAGIC};
 use super::logger::{Category, Logger};
 use super::state::Func;
 use super::types::*;
-use crate::meta::{Value, VarType, Vr};
+use crate::meta::types::{Value, VarType, Vr};
 use crate::model::Context;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -152,15 +152,57 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     }
 }
 
+/// Why `fmi2Instantiate` returns NULL (logged through the master's logger).
+#[derive(Debug, thiserror::Error)]
+pub enum InstantiateError {
+    /// No instance name.
+    #[error("instanceName is NULL or empty")]
+    NoName,
+    /// Model exchange or an unknown type.
+    #[error("{0} is not supported: this FMU is co-simulation only")]
+    NotCoSimulation(String),
+    /// No GUID.
+    #[error("fmuGUID is NULL")]
+    NoGuid,
+    /// No resource location.
+    #[error("fmuResourceLocation is NULL")]
+    NoLocation,
+    /// An unusable resource location.
+    #[error(transparent)]
+    Location(#[from] super::resource::ResourceError),
+    /// No model serves the GUID (with what is wrong with the resources, if anything).
+    #[error("{source}{context}")]
+    Resolve {
+        /// Why.
+        source: crate::registry::ResolveError,
+        /// ` (resource directory … is missing)` or empty.
+        context: String,
+    },
+    /// The model reads resources and there are none.
+    #[error("{model}: resource directory {} does not exist", dir.display())]
+    NoResources {
+        /// The model.
+        model: String,
+        /// The directory named.
+        dir: std::path::PathBuf,
+    },
+    /// The model cannot be created.
+    #[error(transparent)]
+    Model(#[from] crate::models::fuzzy_controller::FclError),
+    /// The memory callbacks are missing.
+    #[error("allocateMemory and freeMemory must not be NULL")]
+    NoMemoryCallbacks,
+}
+
 fn instantiate(
     name: Option<String>,
     fmu_type: Fmi2Type,
     guid: Option<String>,
     location: Option<String>,
     logger: Logger,
-) -> Result<Box<Instance>, String> {
+) -> Result<Box<Instance>, InstantiateError> {
     let Some(name) = name.filter(|n| !n.is_empty()) else {
-        return Err("instanceName is NULL or empty".into());
+        return Err(InstantiateError::NoName);
     };
     if fmu_type != FMI2_CO_SIMULATION {
         let what = if fmu_type == FMI2_MODEL_EXCHANGE {
@@ -168,45 +210,32 @@ fn instantiate(
         } else {
             format!("fmuType {fmu_type}")
         };
-        return Err(format!(
-            "{what} is not supported: this FMU is co-simulation only"
-        ));
+        return Err(InstantiateError::NotCoSimulation(what));
     }
     let Some(guid) = guid else {
-        return Err("fmuGUID is NULL".into());
+        return Err(InstantiateError::NoGuid);
     };
-    let dir = match location.as_deref() {
-        None => Err("fmuResourceLocation is NULL".to_string()),
-        Some(uri) => super::resource::resource_dir(uri),
-    };
-    if let Err(why) = &dir {
-        return Err(why.clone());
-    }
-    let dir_ok = dir.as_ref().ok().filter(|d| d.is_dir()).cloned();
-    let info = match crate::registry::resolve(&guid, dir_ok.as_deref()) {
-        Ok(i) => i,
-        Err(e) => {
-            let e = match &dir {
-                Err(why) => format!("{e} ({why})"),
-                Ok(d) if dir_ok.is_none() => {
-                    format!("{e} (resource directory {} is missing)", d.display())
-                }
-                Ok(_) => e,
-            };
-            return Err(e);
-        }
-    };
-    if crate::registry::needs_resources(&info) && dir_ok.is_none() {
-        let why = match dir {
-            Err(why) => why,
-            Ok(d) => format!("resource directory {} does not exist", d.display()),
+    let uri = location.ok_or(InstantiateError::NoLocation)?;
+    let dir = super::resource::resource_dir(&uri)?;
+    let dir_ok = Some(&dir).filter(|d| d.is_dir()).cloned();
+    let proto = crate::registry::resolve(&guid, dir_ok.as_deref()).map_err(|source| {
+        let context = if dir_ok.is_none() {
+            format!(" (resource directory {} is missing)", dir.display())
+        } else {
+            String::new()
         };
-        return Err(format!("{}: {why}", info.model_name));
+        InstantiateError::Resolve { source, context }
+    })?;
+    if crate::registry::needs_resources(&proto.info) && dir_ok.is_none() {
+        return Err(InstantiateError::NoResources {
+            model: proto.info.model_name.clone(),
+            dir,
+        });
     }
     let ctx = Context {
         resource_dir: dir_ok,
     };
-    Instance::new(&name, info, ctx, logger).map(Box::new)
+    Ok(Box::new(Instance::new(&name, proto, ctx, logger)?))
 }
 
 /// `fmi2Instantiate`: NULL (with the reason logged) for a wrong GUID, model
@@ -250,7 +279,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     );
     let r = catch_unwind(AssertUnwindSafe(|| {
         if f.allocate_memory.is_none() || f.free_memory.is_none() {
-            return Err("allocateMemory and freeMemory must not be NULL".to_string());
+            return Err(InstantiateError::NoMemoryCallbacks);
         }
         instantiate(name, fmu_type, guid, location, logger)
     }));
@@ -507,7 +536,7 @@ unsafe fn set_values<T: Copy>(
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    convert: impl Fn(T) -> Result<Value, String>,
+    convert: impl Fn(T) -> Result<Value, Fail>,
 ) -> Fmi2Status {
     // SAFETY: handle and array contracts of the public setters.
     unsafe {
@@ -516,7 +545,7 @@ unsafe fn set_values<T: Copy>(
             let vals = slice(value, nvr, "value")?;
             let mut converted = Vec::with_capacity(nvr);
             for &v in vals {
-                converted.push(convert(v).map_err(Fail::error)?);
+                converted.push(convert(v)?);
             }
             inst.set(func, ty, vrs, converted)
         })
@@ -598,7 +627,7 @@ pub unsafe extern "C" fn fmi2SetString(
         set_values(c, "fmi2SetString", VarType::String, vr, nvr, value, |p| {
             text(p)
                 .map(Value::String)
-                .ok_or_else(|| "a string value is NULL or not UTF-8".to_string())
+                .ok_or_else(|| Fail::error("a string value is NULL or not UTF-8"))
         })
     }
 }
@@ -702,7 +731,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     unsafe {
         with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
             inst.check(Func::FmuState, "fmi2SerializedFMUstateSize")?;
-            let bytes = state_ref(state)?.to_bytes().map_err(Fail::error)?;
+            let bytes = state_ref(state)?
+                .to_bytes()
+                .map_err(|e| Fail::error(e.to_string()))?;
             if size.is_null() {
                 return Err(Fail::error("size is NULL"));
             }
@@ -727,7 +758,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     unsafe {
         with_instance(c, "fmi2SerializeFMUstate", |inst| {
             inst.check(Func::FmuState, "fmi2SerializeFMUstate")?;
-            let data = state_ref(state)?.to_bytes().map_err(Fail::error)?;
+            let data = state_ref(state)?
+                .to_bytes()
+                .map_err(|e| Fail::error(e.to_string()))?;
             if data.len() > size {
                 return Err(Fail::error(format!(
                     "buffer of {size} bytes is too small for {} bytes",
@@ -761,7 +794,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             if state.is_null() {
                 return Err(Fail::error("FMUstate is NULL"));
             }
-            let snap = Snapshot::from_bytes(data).map_err(Fail::error)?;
+            let snap = Snapshot::from_bytes(data).map_err(|e| Fail::error(e.to_string()))?;
             inst.validate(&snap)?;
             store_state(state, snap);
             Ok(Fmi2Status::Ok)
