@@ -11,8 +11,8 @@
 //! (one argument) and `pow atan2 fmod min max gt ge eq neq le lt` (two).
 //! Comparisons return 1 or 0 and use fuzzylite's 1e-6 tolerance.
 
+use super::error::EngineError;
 use super::norms::{fl_max, fl_min, is_eq, is_ge, is_gt, is_le, is_lt};
-use super::EngineError;
 use crate::model::{BinOp, FnExpr};
 
 /// Maximum evaluation stack depth of a compiled expression.

@@ -66,46 +66,53 @@
 //!   integrated with a Gauss–Legendre rule of sufficient degree (exact); under
 //!   ESUM/HSUM and for curved terms adaptive quadrature reaches a relative
 //!   1e-10 (module `engine::quadrature`; COG under MAX piece by piece, module
-//!   `engine::curved`). COG under MAX of only Gaussians, or only Cosines of
+//!   `engine::defuzz::curved_max`). COG under MAX of only Gaussians, or only Cosines of
 //!   one width, with MIN or PROD activation has a closed form: every
 //!   crossing and every piece's integral is known exactly (module
-//!   `engine::closed_max`; with PL terms beside them, a segment's crossings
+//!   `engine::defuzz::closed_max`; with PL terms beside them, a segment's crossings
 //!   with a curve are solved on intervals of fixed convexity, module
-//!   `engine::line_curve`); so has COG under SUM of either family, and
+//!   `engine::defuzz::line_curve`); so has COG under SUM of either family, and
 //!   under ASUM of Gaussians, by inclusion–exclusion over products of
-//!   Gaussians (module `engine::closed_sum`).
+//!   Gaussians (module `engine::defuzz::closed_sum`).
 //! * **COGS, WeightedAverage, WeightedSum** are fuzzylite's weighted
 //!   defuzzifiers over every fired conclusion: Sugeno Constant/Linear/Function
-//!   terms, singletons, and Tsukamoto for monotonic terms (module `engine::weighted`).
+//!   terms, singletons, and Tsukamoto for monotonic terms (module `engine::defuzz::weighted`).
 //!   Integral methods over an output made only of singletons use the discrete
 //!   aggregate (ACCU of ACT(μᵢ, w) at each position).
 //! * [`EngineOptions::resolution`] `= Some(n)` replaces the exact integral
-//!   defuzzifiers by fuzzylite's n-sample midpoint loops (module `engine::sampled`),
+//!   defuzzifiers by fuzzylite's n-sample midpoint loops (module `engine::defuzz::sampled`),
 //!   which reproduces fuzzylite's outputs bit for bit.
+//!
+//! Which of these paths an output takes is decided once, when the engine is
+//! compiled (module `engine::plan`): [`Engine::route_of`] names the
+//! [`Route`] and the reason, and `fcl explain FILE` prints them.
 
-mod closed_max;
-mod closed_sum;
+mod act;
 mod compile;
-mod curved;
 mod defuzz;
+mod error;
+mod family;
+mod firing;
 mod function;
-mod line_curve;
 mod membership;
 mod monotone;
 pub mod norms;
-mod piecewise_cog;
 mod pl;
+mod plan;
 mod quadrature;
-mod sampled;
+mod roots;
 mod sweep;
-mod weighted;
+mod tables;
 
 use crate::diag::Diagnostic;
-use crate::model::{FunctionBlock, Hedge};
-use compile::{AOp, Act, CBlock, InputVar, OutVar};
-use defuzz::Scratch;
+use crate::model::FunctionBlock;
+use defuzz::Workspace;
 use membership::Vars;
-use norms::{hedge, is_gt, snorm, tnorm, MACHEPS};
+use norms::MACHEPS;
+use tables::{CBlock, InputVar, OutVar};
+
+pub use error::EngineError;
+pub use plan::Route;
 
 /// Options for compiling an [`Engine`].
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -115,45 +122,6 @@ pub struct EngineOptions {
     pub resolution: Option<usize>,
     /// Which function block [`Engine::from_fcl_with`] compiles (default: the first).
     pub block: Option<String>,
-}
-
-/// Why a block cannot be compiled or an engine call was rejected.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum EngineError {
-    /// A rule names a variable the block does not declare.
-    #[error("unknown variable `{name}`")]
-    UnknownVariable {
-        /// The name as written.
-        name: String,
-    },
-    /// A rule names a term its variable does not have.
-    #[error("variable `{var}` has no term `{term}`")]
-    UnknownTerm {
-        /// The variable.
-        var: String,
-        /// The term as written.
-        term: String,
-    },
-    /// Something the engine cannot evaluate, with the reason.
-    #[error("{0}")]
-    Unsupported(String),
-    /// `evaluate_named` got a name that is not an input.
-    #[error("`{0}` is not an input variable")]
-    UnknownInput(String),
-    /// `evaluate_named` did not get a value for this input.
-    #[error("no value given for input `{0}`")]
-    MissingInput(String),
-    /// `set_memory` got a slice of the wrong length.
-    #[error("memory has {expected} values, got {got}")]
-    MemoryLength {
-        /// [`Engine::memory`]'s length.
-        expected: usize,
-        /// The length given.
-        got: usize,
-    },
-    /// The resolution option is zero.
-    #[error("resolution must be at least 1")]
-    ZeroResolution,
 }
 
 /// A compiled function block; cheap to clone, one instance per controller.
@@ -172,7 +140,10 @@ pub struct Engine {
     fz: Vec<f64>,
     /// `[value of each defuzzified variable…, last finite value of each…]`.
     mem: Vec<f64>,
-    scratch: Scratch,
+    /// Per defuzzified variable: its route, and why the plan chose it.
+    routes: Vec<(Route, String)>,
+    /// Per defuzzified variable: its route's scratch.
+    workspaces: Vec<Workspace>,
 }
 
 impl Engine {
@@ -183,12 +154,21 @@ impl Engine {
         }
         let c = compile::compile(fb)?;
         let n_out = c.outs.len();
+        let mut routes = Vec::with_capacity(n_out);
+        let mut workspaces = Vec::with_capacity(n_out);
+        for (k, o) in c.outs.iter().enumerate() {
+            let acts = plan::ActSet::of(&c.blocks, k);
+            let (route, why) = plan::choose(o, acts, opts.resolution);
+            workspaces.push(Workspace::new(o, route, acts, &c.caps));
+            routes.push((route, why));
+        }
         Ok(Engine {
             resolution: opts.resolution,
             xin: vec![f64::NAN; c.inputs.len()],
             fz: vec![f64::NAN; c.inputs.iter().map(|v| v.terms.len()).sum()],
             mem: vec![f64::NAN; 2 * n_out],
-            scratch: Scratch::with_capacity(c.cap_pl, c.cap_brk, c.cap_terms),
+            routes,
+            workspaces,
             input_names: c.input_names,
             output_names: c.output_names,
             inputs: c.inputs,
@@ -247,6 +227,16 @@ impl Engine {
         self.output_names.iter().position(|n| n == name)
     }
 
+    /// How output number `output` (as [`Engine::output_index`] numbers
+    /// them) is defuzzified, and why that route was chosen; `None` for a
+    /// bad index. The route is fixed when the engine is compiled.
+    pub fn route_of(&self, output: usize) -> Option<(Route, &str)> {
+        if output >= self.output_names.len() {
+            return None;
+        }
+        self.routes.get(output).map(|(r, why)| (*r, why.as_str()))
+    }
+
     /// The fuzzylite-compatible sampling resolution, if any.
     pub fn resolution(&self) -> Option<usize> {
         self.resolution
@@ -302,7 +292,7 @@ impl Engine {
         }
         for b in &self.blocks {
             if b.enabled {
-                fire_block(b, &self.fz, nonzero, &mut self.outs);
+                firing::fire_block(b, &self.fz, nonzero, &mut self.outs);
             }
         }
         for k in 0..n {
@@ -325,7 +315,7 @@ impl Engine {
                     inputs: &self.xin,
                     outputs: vals,
                 };
-                defuzz::defuzzify(o, vars, &mut self.scratch, &self.gl, self.resolution)
+                defuzz::defuzzify(o, vars, &mut self.workspaces[k], &self.gl)
             };
             vals[k] = if o.lock_range {
                 bound(result, o.lo, o.hi)
@@ -416,108 +406,6 @@ fn bound(x: f64, lo: f64, hi: f64) -> f64 {
         lo
     } else {
         x
-    }
-}
-
-fn apply_hedges(hs: &[Hedge], mut x: f64) -> f64 {
-    for &h in hs.iter().rev() {
-        x = hedge(h, x);
-    }
-    x
-}
-
-/// Evaluates every rule of a block and records the fired conclusions.
-///
-/// `nonzero` has bit i set when fuzzification slot i (< 64) is not zero; an
-/// AND chain with a zero proposition is skipped without evaluating it (its
-/// degree would be 0, or NaN for PROD with a NaN input: neither fires).
-fn fire_block(b: &CBlock, fz: &[f64], nonzero: u64, outs: &mut [OutVar]) {
-    let mut stack = [0.0f64; function::MAX_DEPTH];
-    let prop = |op: &AOp| -> f64 {
-        match *op {
-            AOp::Const(v) => v,
-            AOp::In { slot, h0, h1 } => {
-                let mu = fz[slot as usize];
-                if h0 == h1 {
-                    mu
-                } else {
-                    apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu)
-                }
-            }
-            _ => unreachable!("not a proposition"),
-        }
-    };
-    for r in &b.rules {
-        if r.zero_mask & nonzero != r.zero_mask {
-            continue;
-        }
-        let ops = &b.ops[r.ops.0 as usize..r.ops.1 as usize];
-        let antecedent = if r.and_chain {
-            // Left fold of AND; stop at the first zero.
-            let mut acc = prop(&ops[0]);
-            let mut k = 1;
-            while k < ops.len() && acc != 0.0 {
-                acc = tnorm(b.and, acc, prop(&ops[k]));
-                k += 2;
-            }
-            acc
-        } else {
-            let mut sp = 0usize;
-            for op in ops {
-                match *op {
-                    AOp::Const(_) | AOp::In { .. } => {
-                        stack[sp] = prop(op);
-                        sp += 1;
-                    }
-                    AOp::Out { var, term, h0, h1 } => {
-                        let mu = outs[var as usize].deg[term as usize];
-                        stack[sp] = apply_hedges(&b.hedges[h0 as usize..h1 as usize], mu);
-                        sp += 1;
-                    }
-                    AOp::Not => stack[sp - 1] = 1.0 - stack[sp - 1],
-                    AOp::And => {
-                        sp -= 1;
-                        stack[sp - 1] = tnorm(b.and, stack[sp - 1], stack[sp]);
-                    }
-                    AOp::Or => {
-                        sp -= 1;
-                        stack[sp - 1] = snorm(b.or, stack[sp - 1], stack[sp]);
-                    }
-                }
-            }
-            if sp > 0 {
-                stack[sp - 1]
-            } else {
-                f64::NAN
-            }
-        };
-        let mut degree = r.weight * antecedent;
-        if !is_gt(degree, 0.0) {
-            continue;
-        }
-        for c in &b.concl[r.concl.0 as usize..r.concl.1 as usize] {
-            let o = &mut outs[c.out as usize];
-            if !o.enabled {
-                continue;
-            }
-            if c.h1 > c.h0 {
-                degree = apply_hedges(&b.hedges[c.h0 as usize..c.h1 as usize], degree);
-            }
-            if c.weight <= 0.0 {
-                continue;
-            }
-            let w = degree * c.weight;
-            let t = c.term as usize;
-            o.acts.push(Act {
-                term: c.term,
-                w,
-                act: b.act,
-            });
-            o.deg[t] = match o.accu {
-                Some(s) => snorm(s, o.deg[t], w),
-                None => o.deg[t] + w,
-            };
-        }
     }
 }
 

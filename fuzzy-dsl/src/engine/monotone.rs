@@ -2,7 +2,7 @@
 //!
 //! Between two consecutive points of [`monotone_points`] a term is smooth
 //! and monotone (or constant). The MAX path of the curved COG
-//! ([`super::curved`]) relies on this: on such an interval every activated
+//! (`defuzz::curved_max`) relies on this: on such an interval every activated
 //! term `min(w, μ)` or `w·μ` takes its extremes at the ends, so comparing the
 //! values at the ends bounds every term inside, and samples are needed only
 //! at these points (plus the halvings of close calls).
@@ -15,8 +15,9 @@
 //! whose value depends on the inputs (a `Function` term) has no monotone
 //! pieces, and the caller falls back to sampling the whole range.
 
-use super::membership::{Mf, Shape, Vars};
+use super::membership::{Mf, Vars};
 use super::quadrature::golden_arg;
+use crate::model::Membership;
 
 /// Samples over the range for the numerical extremum search.
 const EXTREMUM_SAMPLES: usize = 4096;
@@ -54,13 +55,19 @@ pub(crate) fn monotone_points(mf: &Mf, lo: f64, hi: f64) -> Option<Vec<f64>> {
     let mut pts = Vec::new();
     mf.kinks(&mut pts);
     match mf.shape {
-        Shape::Function(_) | Shape::Linear(_) | Shape::Constant(_) | Shape::Singletons { .. } => {
-            return None
-        }
-        Shape::SigmoidDifference { .. } | Shape::SigmoidProduct { .. } => {
+        Membership::Function { .. }
+        | Membership::Linear(_)
+        | Membership::Constant(_)
+        | Membership::Singletons(_) => return None,
+        Membership::SigmoidDifference { .. } | Membership::SigmoidProduct { .. } => {
             numeric_extrema(mf, lo, hi, &mut pts)
         }
-        Shape::GaussianProduct { ma, sa, mb, sb } if ma > mb => {
+        Membership::GaussianProduct {
+            mean_a: ma,
+            sigma_a: sa,
+            mean_b: mb,
+            sigma_b: sb,
+        } if ma > mb => {
             // Between the means both Gaussian halves apply: their product is
             // a Gaussian whose mean is the precision-weighted mean.
             let (pa, pb) = (1.0 / (sa * sa), 1.0 / (sb * sb));
@@ -109,8 +116,8 @@ fn numeric_extrema(mf: &Mf, lo: f64, hi: f64, out: &mut Vec<f64>) {
 mod tests {
     use super::*;
 
-    fn mf(shape: Shape) -> Mf {
-        Mf { shape, height: 1.0 }
+    fn mf(shape: Membership) -> Mf {
+        Mf::new(&shape, 1.0, None)
     }
 
     /// Checks that `mf` is monotone between consecutive points on a fine grid.
@@ -136,14 +143,14 @@ mod tests {
 
     #[test]
     fn sigmoid_difference_and_product_split_at_their_extrema() {
-        let d = mf(Shape::SigmoidDifference {
+        let d = mf(Membership::SigmoidDifference {
             left: 4.75,
             rising: 10.0,
             falling: 30.0,
             right: 5.25,
         });
         assert_monotone(&d, 0.0, 6.5);
-        let p = mf(Shape::SigmoidProduct {
+        let p = mf(Membership::SigmoidProduct {
             left: 5.25,
             rising: 20.0,
             falling: -10.0,
@@ -157,11 +164,11 @@ mod tests {
 
     #[test]
     fn crossed_gaussian_product_peaks_between_its_means() {
-        let g = mf(Shape::GaussianProduct {
-            ma: 3.5,
-            sa: 0.1,
-            mb: 3.3,
-            sb: 0.3,
+        let g = mf(Membership::GaussianProduct {
+            mean_a: 3.5,
+            sigma_a: 0.1,
+            mean_b: 3.3,
+            sigma_b: 0.3,
         });
         assert_monotone(&g, 0.0, 6.5);
         let pts = monotone_points(&g, 0.0, 6.5).unwrap();
@@ -172,30 +179,30 @@ mod tests {
     #[test]
     fn unimodal_shapes_split_at_their_peaks() {
         for s in [
-            Shape::Gaussian {
+            Membership::Gaussian {
                 mean: 3.0,
                 sigma: 0.2,
             },
-            Shape::Bell {
+            Membership::Bell {
                 center: 4.0,
                 width: 0.25,
                 slope: 3.0,
             },
-            Shape::Cosine {
+            Membership::Cosine {
                 center: 3.25,
                 width: 0.65,
             },
-            Shape::Spike {
+            Membership::Spike {
                 center: 3.64,
                 width: 1.04,
             },
-            Shape::PiShape {
+            Membership::PiShape {
                 a: 4.0,
                 b: 4.5,
                 c: 4.5,
                 d: 5.0,
             },
-            Shape::Concave {
+            Membership::Concave {
                 inflection: 5.65,
                 end: 6.25,
             },

@@ -1,4 +1,4 @@
-//! `fcl`: check, format, dump, evaluate and benchmark FCL rule files.
+//! `fcl`: check, format, dump, evaluate, explain and benchmark FCL rule files.
 //!
 //! Each subcommand lives in its own module with its `Args` and `run`.
 
@@ -6,6 +6,7 @@ mod bench;
 mod check;
 mod dump;
 mod eval;
+mod explain;
 mod export_fmu;
 mod fmt;
 mod plot;
@@ -33,6 +34,8 @@ enum Command {
     Fmt(fmt::Args),
     /// Evaluate an FCL file on a table of inputs (fuzzylite .fld format).
     Eval(eval::Args),
+    /// Print the defuzzification route the engine takes for each output.
+    Explain(explain::Args),
     /// Benchmark evaluation: ns per evaluation and evaluations per second.
     Bench(bench::Args),
     /// Turn an FCL file into an FMI 2.0 co-simulation FMU.
@@ -50,6 +53,7 @@ fn main() -> ExitCode {
         Command::Dump(args) => dump::run(args),
         Command::Fmt(args) => fmt::run(args),
         Command::Eval(args) => eval::run(args),
+        Command::Explain(args) => explain::run(args),
         Command::Bench(args) => bench::run(args),
         Command::ExportFmu(args) => export_fmu::run(args),
         Command::Plot(args) => plot::run(args),

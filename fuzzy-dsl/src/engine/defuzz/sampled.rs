@@ -8,10 +8,10 @@
 //! `ACCU(μ, ACT(term(x), degree))` with fuzzylite's membership formulas.
 //! With the same inputs this reproduces fuzzylite's numbers bit for bit.
 
-use super::compile::{IntegralKind, OutVar};
-use super::defuzz::act_tnorm;
-use super::membership::Vars;
-use super::norms::{is_eq, is_ge, is_gt, is_le, is_lt, snorm, tnorm, MACHEPS};
+use crate::engine::act::act_tnorm;
+use crate::engine::membership::Vars;
+use crate::engine::norms::{is_eq, is_ge, is_gt, is_le, is_lt, snorm, tnorm, MACHEPS};
+use crate::engine::tables::{IntegralKind, OutVar};
 
 fn aggregate(o: &OutVar, vars: Vars<'_>, x: f64) -> f64 {
     if x.is_nan() {

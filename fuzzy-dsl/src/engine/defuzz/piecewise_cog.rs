@@ -16,13 +16,14 @@
 //! (for the smooth S-norms on analytic pieces; the others, and pieces with a
 //! Bell whose centre is a power singularity, use the adaptive rule).
 
-use super::compile::{Act, OutVar};
-use super::defuzz::act_tnorm;
-use super::membership::{knots_right, Shape, Vars};
-use super::norms::{snorm, tnorm};
-use super::pl::Pt;
-use super::quadrature::{gk15, integrate, integrate_gk_from, Gk15, Quad};
+use crate::engine::act::{act_tnorm, Act};
+use crate::engine::membership::{knots_right, Vars};
+use crate::engine::norms::{snorm, tnorm};
+use crate::engine::pl::Pt;
+use crate::engine::quadrature::{gk15, integrate, integrate_gk_from, Gk15, Quad};
+use crate::engine::tables::OutVar;
 use crate::model::Activation;
+use crate::model::Membership;
 
 /// At most this many activations vary on one piece (more: the caller uses
 /// the general path).
@@ -65,10 +66,10 @@ impl<'a> PieceFn<'a> {
                 }
                 let zero_bounded_by_kinks = matches!(
                     term.shape,
-                    Shape::Cosine { .. }
-                        | Shape::SShape { .. }
-                        | Shape::ZShape { .. }
-                        | Shape::PiShape { .. }
+                    Membership::Cosine { .. }
+                        | Membership::SShape { .. }
+                        | Membership::ZShape { .. }
+                        | Membership::PiShape { .. }
                 );
                 if mu == 0.0 && zero_bounded_by_kinks {
                     continue;

@@ -7,10 +7,11 @@
 //! roots. With `h` of opposite signs at the ends there is exactly one;
 //! with equal signs there are two only if `h` turns back across zero in
 //! between, at the root of the monotone `h'`. Each root is solved with the
-//! safeguarded regula falsi of [`super::curved`] to `xtol`.
+//! safeguarded regula falsi of [`roots::illinois`](crate::engine::roots::illinois) to `xtol`.
 
-use super::closed_max::{Curve, Family};
-use super::curved::illinois;
+use super::curve::Curve;
+use crate::engine::family::Family;
+use crate::engine::roots::illinois;
 
 /// The curve `s·g(x)` (not clipped) and its derivative.
 fn curve_d(family: Family, k: f64, q: &Curve, x: f64) -> (f64, f64) {

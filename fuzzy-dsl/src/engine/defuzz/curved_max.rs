@@ -5,7 +5,7 @@
 //! following its own smooth shape. The breakpoints are found in three steps.
 //!
 //! 1. **Fixed points.** When every term's monotone pieces are known
-//!    ([`super::monotone`]: kinks, peaks, and the sigmoid pairs' extrema found
+//!    ([`monotone`](crate::engine::monotone): kinks, peaks, and the sigmoid pairs' extrema found
 //!    once when the engine is built), those points plus the closed-form clip
 //!    crossings (Gaussian, Cosine) split the range so that every activation
 //!    is monotone on each interval, and the samples are just these points
@@ -24,21 +24,25 @@
 //!    48 splits is integrated as a whole aggregate by the adaptive rule.
 //!
 //! Pieces are then integrated in two passes: flat pieces and the families
-//! with closed forms ([`Mf::area_moment`](super::membership::Mf::area_moment):
+//! with closed forms ([`Mf::area_moment`](crate::engine::membership::Mf::area_moment):
 //! Cosine, Gaussian, GaussianProduct, Spike, Concave, the polynomial shapes)
 //! exactly; the others (Bell, the sigmoids) get an 8-node estimate first,
 //! whose sum with the exact areas sets the absolute tolerance (1e-10
-//! relative) of the embedded Gauss–Legendre pair of [`super::quadrature`]
+//! relative) of the embedded Gauss–Legendre pair of [`quadrature`](crate::engine::quadrature)
 //! (the adaptive rule for a Bell with a power singularity at its centre).
 //! What is not resolved: a change of the highest activation that starts and
 //! ends between two samples without showing in the bounds (only possible
 //! where the halving depth runs out).
 
-use super::compile::{Act, OutVar};
-use super::defuzz::{act_tnorm, keep_inside};
-use super::membership::Vars;
-use super::norms::tnorm;
-use super::quadrature::{integrate, integrate_smooth_from, rule_integrate, GaussRule, Quad};
+use crate::engine::act::{act_tnorm, Act};
+use crate::engine::membership::Vars;
+use crate::engine::monotone::Monotone;
+use crate::engine::norms::tnorm;
+use crate::engine::quadrature::{
+    integrate, integrate_smooth_from, rule_integrate, GaussRule, Quad,
+};
+use crate::engine::roots::{illinois, keep_inside};
+use crate::engine::tables::{OutVar, ScratchCaps};
 use crate::model::Activation;
 
 /// Samples over the whole range for locating switches (spread over the
@@ -80,49 +84,6 @@ fn state(o: &OutVar, acts: &[Act], x: f64, vars: Vars<'_>) -> (State, f64) {
         }
     }
     (best, bv)
-}
-
-/// A root of `g` in `[a, b]` with `g(a)·g(b) < 0` (Illinois method), to
-/// within `xtol`.
-///
-/// The aggregate is continuous across a switch between two continuous
-/// pieces, so an error δ in the switch's position changes the integrals by
-/// O(δ²); `xtol` is set far below what the quadrature tolerance needs. It
-/// also ends the search where rounding noise in `g` would stall it.
-pub(crate) fn illinois(
-    g: &mut dyn FnMut(f64) -> f64,
-    (mut a, mut b): (f64, f64),
-    (mut ga, mut gb): (f64, f64),
-    xtol: f64,
-) -> f64 {
-    let mut side = 0i32;
-    for _ in 0..100 {
-        let c = (a * gb - b * ga) / (gb - ga);
-        let c = if c > a && c < b { c } else { 0.5 * (a + b) };
-        if b - a <= xtol {
-            return c;
-        }
-        let gc = g(c);
-        if gc == 0.0 {
-            return c;
-        }
-        if (gc < 0.0) == (gb < 0.0) {
-            b = c;
-            gb = gc;
-            if side == -1 {
-                ga *= 0.5;
-            }
-            side = -1;
-        } else {
-            a = c;
-            ga = gc;
-            if side == 1 {
-                gb *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    0.5 * (a + b)
 }
 
 /// Switch points are solved to this fraction of the range.
@@ -538,23 +499,50 @@ fn integrate_pieces(
     acc
 }
 
-/// COG of `max_i ACT_i(μ_{t_i}(x), w_i)` over `[o.lo, o.hi]`.
-pub(crate) fn max_centroid(
+/// Scratch of [`centroid`].
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    brk: Vec<f64>,
+    extra: Vec<f64>,
+    pieces: Vec<CurvedPiece>,
+}
+
+impl Scratch {
+    pub(crate) fn new(caps: &ScratchCaps) -> Scratch {
+        Scratch {
+            brk: Vec::with_capacity(caps.brk),
+            extra: Vec::with_capacity(caps.brk),
+            pieces: Vec::with_capacity(2 * caps.brk),
+        }
+    }
+}
+
+/// COG of `max_i ACT_i(μ_{t_i}(x), w_i)` over `[o.lo, o.hi]` for the merged
+/// activations `acts`.
+pub(crate) fn centroid(
     o: &OutVar,
     acts: &[Act],
     vars: Vars<'_>,
-    brk: &mut Vec<f64>,
-    extra: &mut Vec<f64>,
-    pieces: &mut Vec<CurvedPiece>,
-    (hi, lo): (GaussRule<'_>, GaussRule<'_>),
+    s: &mut Scratch,
+    gl: &[Vec<(f64, f64)>],
 ) -> f64 {
+    max_centroid(
+        o,
+        acts,
+        vars,
+        (&mut s.brk, &mut s.extra),
+        &mut s.pieces,
+        (&gl[16], &gl[8]),
+    )
+}
+
+/// Fills `brk` with the range's ends and the sorted fixed points inside:
+/// the monotone pieces' points and clip crossings of every activation when
+/// `mono` is known, else the terms' kinks. Returns whether a term jumps.
+fn fixed_points(o: &OutVar, acts: &[Act], mono: Option<&[Monotone]>, brk: &mut Vec<f64>) -> bool {
     brk.clear();
     brk.push(o.lo);
     brk.push(o.hi);
-    // With every term's monotone pieces known, each activation is monotone
-    // between the breakpoints, so the breakpoints themselves are the
-    // samples (see `close_call`); otherwise sample the range as well.
-    let mono = o.mono.as_deref().filter(|_| acts.len() <= MAXK);
     let mut jumps = false;
     for a in acts {
         let before = brk.len();
@@ -574,6 +562,23 @@ pub(crate) fn max_centroid(
     }
     brk.sort_unstable_by(f64::total_cmp);
     brk.dedup();
+    jumps
+}
+
+/// COG of `max_i ACT_i(μ_{t_i}(x), w_i)` over `[o.lo, o.hi]`.
+fn max_centroid(
+    o: &OutVar,
+    acts: &[Act],
+    vars: Vars<'_>,
+    (brk, extra): (&mut Vec<f64>, &mut Vec<f64>),
+    pieces: &mut Vec<CurvedPiece>,
+    (hi, lo): (GaussRule<'_>, GaussRule<'_>),
+) -> f64 {
+    // With every term's monotone pieces known, each activation is monotone
+    // between the breakpoints, so the breakpoints themselves are the
+    // samples (see `close_call`); otherwise sample the range as well.
+    let mono = o.mono.as_deref().filter(|_| acts.len() <= MAXK);
+    let jumps = fixed_points(o, acts, mono, brk);
     // Where a term jumps, its value at the breakpoint is one side's limit:
     // sample just inside each end of the window as well.
     let jump_at = |x: f64| {

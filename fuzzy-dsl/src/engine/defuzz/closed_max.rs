@@ -25,94 +25,78 @@
 //! the middle names the highest (for Gaussians alone in the log domain,
 //! without an `exp`). Neighbouring intervals with the same highest piece
 //! merge, and each merged piece is integrated in closed form
-//! ([`gaussian_area_moment`], [`super::membership::cosine_area_moment`],
+//! (`gaussian_area_moment`, `cosine_area_moment`,
 //! trapezoids for the segments). There is no quadrature: the result is exact
 //! up to rounding and the root searches' 1e-13 of the range.
 
-use super::compile::Act;
+use super::curve::{
+    curve_area_moment, curve_of, half_width_at, supported, wavenumber, Curve, MAX_CLOSED,
+};
+use super::curved_max;
 use super::line_curve;
-use super::membership::{gaussian_area_moment, knots_right, Mf, Shape};
-use super::pl::{self, Pt};
-use crate::model::Activation;
+use super::merge::Merged;
+use crate::engine::act::Act;
+use crate::engine::act::N_ACT;
+use crate::engine::family::Family;
+use crate::engine::membership::Vars;
+use crate::engine::membership::{knots_right, Mf};
+use crate::engine::pl::{self, Pt};
+use crate::engine::tables::{OutVar, ScratchCaps};
 
-/// More activations than this take the general path (the candidate points
-/// grow with the square of their number).
-pub(crate) const MAX_CLOSED: usize = 16;
-
-/// The family of an output whose terms all have closed-form crossings.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Family {
-    /// Every term is a Gaussian.
-    Gaussian,
-    /// Every term is a Cosine of this width.
-    Cosine { width: f64 },
+/// Scratch of [`defuzzify`]: the merged activations, [`Buffers`], and the
+/// piecewise curved route it falls back to.
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    merged: Merged,
+    curves: Vec<Curve>,
+    pts: Vec<f64>,
+    spans: Vec<(usize, usize)>,
+    arena: Vec<Pt>,
+    tmp: Vec<Pt>,
+    curved: curved_max::Scratch,
 }
 
-impl Family {
-    /// The family of the curved `terms`, if they all belong to one (with
-    /// positive, finite heights and parameters); the others must be
-    /// piecewise linear (non-empty knots in `pl`). `None` without a curved
-    /// term.
-    pub(crate) fn of(terms: &[Mf], pl: &[Vec<Pt>]) -> Option<Family> {
-        let mut curved = terms
-            .iter()
-            .zip(pl)
-            .filter(|(_, k)| k.is_empty())
-            .map(|(t, _)| t);
-        let first = curved.next()?;
-        let family = match first.shape {
-            Shape::Gaussian { .. } => Family::Gaussian,
-            Shape::Cosine { width, .. } => Family::Cosine { width },
-            _ => return None,
+impl Scratch {
+    pub(crate) fn new(caps: &ScratchCaps) -> Scratch {
+        Scratch {
+            merged: Merged::new(caps),
+            curves: Vec::with_capacity(MAX_CLOSED),
+            // PL activations add their knots and crossings (beyond this
+            // the closed form declines rather than allocate).
+            pts: Vec::with_capacity(
+                points_capacity(N_ACT * caps.terms).max(2 * MAX_CLOSED + 2) + 16 * caps.brk,
+            ),
+            spans: Vec::with_capacity(caps.brk),
+            arena: Vec::with_capacity(caps.brk),
+            tmp: Vec::with_capacity(caps.pl),
+            curved: curved_max::Scratch::new(caps),
+        }
+    }
+}
+
+/// The COG of `o`'s MAX aggregate in closed form, or by the piecewise
+/// curved route ([`curved_max`]) when the closed form declines.
+pub(crate) fn defuzzify(
+    o: &OutVar,
+    vars: Vars<'_>,
+    s: &mut Scratch,
+    gl: &[Vec<(f64, f64)>],
+) -> f64 {
+    s.merged.merge_max(o);
+    if let Some(family) = o.closed {
+        let buf = Buffers {
+            curves: &mut s.curves,
+            pts: &mut s.pts,
+            spans: &mut s.spans,
+            arena: &mut s.arena,
+            tmp: &mut s.tmp,
         };
-        let fits = |t: &Mf| {
-            let h = t.height;
-            h > 0.0
-                && h.is_finite()
-                && match (family, &t.shape) {
-                    (Family::Gaussian, &Shape::Gaussian { mean, sigma }) => {
-                        mean.is_finite() && sigma.is_finite() && sigma != 0.0
-                    }
-                    (Family::Cosine { width: w }, &Shape::Cosine { center, width }) => {
-                        center.is_finite() && width == w && width > 0.0 && width.is_finite()
-                    }
-                    _ => false,
-                }
-        };
-        (fits(first) && curved.all(fits)).then_some(family)
+        let terms = (&o.terms[..], &o.pl[..]);
+        if let Some(r) = centroid(family, terms, &s.merged.acts, (o.lo, o.hi), buf) {
+            return r;
+        }
     }
-}
-
-/// One activation as the sweep sees it: the curve `s·g(x − c)`, and its flat
-/// top `level` over `clip` when it is clipped.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Curve {
-    pub c: f64,
-    /// Gaussian: |σ|; Cosine: half the width.
-    pub spread: f64,
-    pub s: f64,
-    /// `ln s` and `ln level` for Gaussians, which compare in the log domain
-    /// (Cosines: `s` and `level` again, unused).
-    pub ln_s: f64,
-    /// The clipping level, `+∞` when the curve is not clipped.
-    pub level: f64,
-    pub ln_level: f64,
-    /// Where the curve is at or above `level` (empty when not clipped).
-    pub clip: (f64, f64),
-    /// Cosines: `(sin, cos)` of `k·d` at the clip point `c + d`, known from
-    /// the level without trigonometry (`cos = 2·level/s − 1`).
-    clip_phase: (f64, f64),
-}
-
-impl Curve {
-    pub(crate) fn clipped(&self) -> bool {
-        self.level.is_finite()
-    }
-
-    /// Strictly inside the flat top.
-    pub(crate) fn in_top(&self, x: f64) -> bool {
-        x > self.clip.0 && x < self.clip.1
-    }
+    curved_max::centroid(o, &s.merged.acts, vars, &mut s.curved, gl)
 }
 
 /// How many candidate points `n` activations can produce.
@@ -293,138 +277,6 @@ fn segments(p: &[Pt], (a, b): (f64, f64)) -> impl Iterator<Item = Segment> + '_ 
             v,
         })
     })
-}
-
-/// At most [`MAX_CLOSED`] activations, each MIN or PROD.
-fn supported(acts: &[Act]) -> bool {
-    acts.len() <= MAX_CLOSED
-        && acts
-            .iter()
-            .all(|a| matches!(a.act, Activation::Min | Activation::Prod))
-}
-
-/// The wavenumber `2π/W` of a Cosine family (0 for Gaussians).
-pub(crate) fn wavenumber(family: Family) -> f64 {
-    match family {
-        Family::Gaussian => 0.0,
-        Family::Cosine { width } => std::f64::consts::TAU / width,
-    }
-}
-
-/// Fills `curves` with one [`Curve`] per activation and returns the
-/// family's [`wavenumber`]; `None` when an activation is neither MIN nor
-/// PROD, a term is not of the family, or there are more than [`MAX_CLOSED`].
-pub(crate) fn curves_of(
-    family: Family,
-    terms: &[Mf],
-    acts: &[Act],
-    curves: &mut Vec<Curve>,
-) -> Option<f64> {
-    if !supported(acts) {
-        return None;
-    }
-    let k = wavenumber(family);
-    curves.clear();
-    for a in acts {
-        curves.push(curve_of(family, k, &terms[a.term as usize], a)?);
-    }
-    Some(k)
-}
-
-/// The [`Curve`] of activation `a` (MIN or PROD) of the term `t`.
-fn curve_of(family: Family, k: f64, t: &Mf, a: &Act) -> Option<Curve> {
-    let (c, spread) = match t.shape {
-        Shape::Gaussian { mean, sigma } => (mean, sigma.abs()),
-        Shape::Cosine { center, width } => (center, 0.5 * width),
-        _ => return None,
-    };
-    let h = t.height;
-    let clipped = a.act == Activation::Min && a.w < h;
-    let s = if a.act == Activation::Prod {
-        h * a.w
-    } else {
-        h
-    };
-    // Only the Gaussians compare in the log domain.
-    let ln = |v: f64| if k == 0.0 { v.ln() } else { v };
-    let mut curve = Curve {
-        c,
-        spread,
-        s,
-        ln_s: ln(s),
-        level: f64::INFINITY,
-        ln_level: f64::INFINITY,
-        clip: (f64::INFINITY, f64::NEG_INFINITY),
-        clip_phase: (0.0, 1.0),
-    };
-    if clipped {
-        let d = half_width_at(family, k, &curve, ln(a.w), a.w);
-        curve.level = a.w;
-        curve.ln_level = ln(a.w);
-        curve.clip = (c - d, c + d);
-        if k != 0.0 {
-            // 1 − cos = 2(s − w)/s keeps its relative precision near
-            // the peak, so sin = √((1 − cos)(1 + cos)) does too.
-            let one_minus = 2.0 * (s - a.w) / s;
-            let cos = 1.0 - one_minus;
-            curve.clip_phase = ((one_minus * (2.0 - one_minus)).max(0.0).sqrt(), cos);
-        }
-    }
-    Some(curve)
-}
-
-/// `(∫, ∫x·)` of the curve (not clipped) over `[a, b]`.
-pub(crate) fn curve_area_moment(family: Family, q: &Curve, a: f64, b: f64) -> (f64, f64) {
-    match family {
-        Family::Gaussian => {
-            gaussian_area_moment(q.s, q.c, q.spread, a, b).unwrap_or((f64::NAN, f64::NAN))
-        }
-        Family::Cosine { .. } => cosine_piece(wavenumber(family), q, a, b),
-    }
-}
-
-/// [`super::membership::cosine_area_moment`] of a Cosine curve, without trigonometry at the
-/// ends that are its clip points or the ends of its support.
-fn cosine_piece(k: f64, q: &Curve, a: f64, b: f64) -> (f64, f64) {
-    let (lo, hi) = (q.c - q.spread, q.c + q.spread);
-    if b <= lo || a >= hi {
-        return (0.0, 0.0);
-    }
-    // Antiderivatives of ½(1 + cos ky) and y·½(1 + cos ky) (halved below),
-    // in y = x − c, with (sin, cos) of k·y.
-    let anti = |y: f64, (sn, cs): (f64, f64)| (y + sn / k, 0.5 * y * y + y * sn / k + cs / (k * k));
-    let at = |x: f64| {
-        let y = x - q.c;
-        if q.clipped() && x == q.clip.1 {
-            anti(y, q.clip_phase)
-        } else if q.clipped() && x == q.clip.0 {
-            anti(y, (-q.clip_phase.0, q.clip_phase.1))
-        } else {
-            anti(y, (k * y).sin_cos())
-        }
-    };
-    // At a support end k·y = ±π.
-    let (f1, g1) = if b >= hi {
-        anti(q.spread, (0.0, -1.0))
-    } else {
-        at(b)
-    };
-    let (f0, g0) = if a <= lo {
-        anti(-q.spread, (0.0, -1.0))
-    } else {
-        at(a)
-    };
-    let h = 0.5 * q.s;
-    let area = h * (f1 - f0);
-    (area, q.c * area + h * (g1 - g0))
-}
-
-/// Half the width of the set where `curve ≥ v` (`0 < v < s`), around its centre.
-fn half_width_at(family: Family, k: f64, curve: &Curve, ln_v: f64, v: f64) -> f64 {
-    match family {
-        Family::Gaussian => curve.spread * (2.0 * (curve.ln_s - ln_v)).max(0.0).sqrt(),
-        Family::Cosine { .. } => (2.0 * v / curve.s - 1.0).clamp(-1.0, 1.0).acos() / k,
-    }
 }
 
 /// Fills `pts` with `lo`, `hi` and, sorted between them, every point inside

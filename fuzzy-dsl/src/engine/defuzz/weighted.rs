@@ -13,10 +13,10 @@
 //!
 //! WeightedAverage returns Σ w·z / Σ w; WeightedSum returns Σ w·z.
 
-use super::compile::OutVar;
-use super::defuzz::act_tnorm;
-use super::membership::{Shape, Vars};
-use super::norms::tnorm;
+use crate::engine::act::act_tnorm;
+use crate::engine::membership::Vars;
+use crate::engine::norms::tnorm;
+use crate::engine::tables::OutVar;
 
 pub(crate) fn weighted(o: &OutVar, vars: Vars<'_>, sum_only: bool) -> f64 {
     let mut sum = 0.0;
@@ -24,7 +24,7 @@ pub(crate) fn weighted(o: &OutVar, vars: Vars<'_>, sum_only: bool) -> f64 {
     for a in &o.acts {
         let t = &o.terms[a.term as usize];
         let w = a.w;
-        if let Shape::Singletons { pts } = &t.shape {
+        if let Some(pts) = t.singletons() {
             for &(x, mu) in pts {
                 let wi = tnorm(act_tnorm(a.act), mu * t.height, w);
                 sum += wi * x;

@@ -17,9 +17,15 @@
 //!   adds an exp; both are cached at the piece ends, which neighbouring
 //!   pieces share.
 
-use super::closed_max::{curve_area_moment, curves_of, Curve, Family};
-use super::compile::Act;
-use super::membership::{erf_diff, erfc_abs, Mf};
+use super::closed_max::points_capacity;
+use super::curve::{curve_area_moment, curves_of, Curve, MAX_CLOSED};
+use super::piecewise;
+use crate::engine::act::Act;
+use crate::engine::act::N_ACT;
+use crate::engine::family::Family;
+use crate::engine::membership::Vars;
+use crate::engine::membership::{erf_diff, erfc_abs, Mf};
+use crate::engine::tables::{IntegralKind, OutVar, ScratchCaps};
 use crate::model::SNorm;
 
 /// At most this many activations under ASUM (the products number `2ⁿ − 1`).
@@ -66,6 +72,46 @@ impl Product {
         let area = self.amp * (std::f64::consts::FRAC_PI_2 / self.tau).sqrt() * d;
         (area, self.m * area + (ga - gb) / self.tau)
     }
+}
+
+/// Scratch of [`defuzzify`], with the piecewise quadrature it falls back to.
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    curves: Vec<Curve>,
+    pts: Vec<f64>,
+    products: Vec<Product>,
+    piecewise: piecewise::Scratch,
+}
+
+impl Scratch {
+    pub(crate) fn new(caps: &ScratchCaps) -> Scratch {
+        Scratch {
+            curves: Vec::with_capacity(MAX_CLOSED),
+            pts: Vec::with_capacity(
+                points_capacity(N_ACT * caps.terms).max(2 * MAX_CLOSED + 2) + 16 * caps.brk,
+            ),
+            products: Vec::with_capacity(products_capacity(MAX_ASUM)),
+            piecewise: piecewise::Scratch::new(caps),
+        }
+    }
+}
+
+/// The COG of `o`'s SUM or ASUM aggregate in closed form, or by piecewise
+/// quadrature when the closed form declines.
+pub(crate) fn defuzzify(
+    o: &OutVar,
+    vars: Vars<'_>,
+    s: &mut Scratch,
+    gl: &[Vec<(f64, f64)>],
+) -> f64 {
+    if let Some(family) = o.closed {
+        let (c, pts, prods) = (&mut s.curves, &mut s.pts, &mut s.products);
+        let range = (o.lo, o.hi);
+        if let Some(r) = centroid(family, o.agg, &o.terms, &o.acts, range, c, pts, prods) {
+            return r;
+        }
+    }
+    piecewise::defuzzify(o, vars, IntegralKind::Cog, &mut s.piecewise, gl)
 }
 
 /// How many products `n` activations need under ASUM.
@@ -219,9 +265,10 @@ fn probabilistic_sum(
 #[cfg(test)]
 mod tests {
     use super::super::closed_max;
-    use super::super::membership::{Shape, Vars};
     use super::*;
+    use crate::engine::membership::Vars;
     use crate::model::Activation;
+    use crate::model::Membership;
 
     /// A small deterministic generator (xorshift64) for the random cases.
     struct Rng(u64);
@@ -272,17 +319,18 @@ mod tests {
             let terms: Vec<Mf> = (0..n)
                 .map(|_| Mf {
                     shape: if gaussian {
-                        Shape::Gaussian {
+                        Membership::Gaussian {
                             mean: offset - 1.0 + 12.0 * rng.next(),
                             sigma: 0.1 + 3.0 * rng.next(),
                         }
                     } else {
-                        Shape::Cosine {
+                        Membership::Cosine {
                             center: offset - 1.0 + 12.0 * rng.next(),
                             width,
                         }
                     },
                     height: 0.3 + 0.9 * rng.next(),
+                    program: None,
                 })
                 .collect();
             let acts: Vec<Act> = (0..=n)
