@@ -205,13 +205,22 @@ fn singletons_weighted_and_sampled() {
 
 #[test]
 fn an_unbounded_range_is_named() {
+    // Validation rejects an unbounded output RANGE in a file; a model built
+    // (or changed) in code can still have one.
     let src = block(
-        "  TERM a := (0, 0) (3, 1) (6, 0);\n  TERM b := (4, 0) (7, 1) (10, 0);\n  RANGE := (-inf .. inf);\n  METHOD : COG;",
+        &format!("{PL_TERMS}\n  METHOD : COG;"),
         &rules("ACT : MIN;"),
     );
-    if let Ok(engine) = Engine::from_fcl(&src) {
-        assert_eq!(engine.route_of(0).unwrap().0, Route::UnboundedRange);
+    let (mut file, _) = fuzzy_dsl::load(&src).expect("valid");
+    let fb = &mut file.blocks[0];
+    for v in fb.variables.iter_mut().filter(|v| v.name == "y") {
+        v.range = Some((f64::NEG_INFINITY, f64::INFINITY));
     }
+    let mut engine = Engine::compile(fb, &EngineOptions::default()).expect("compiles");
+    assert_eq!(engine.route_of(0).unwrap().0, Route::UnboundedRange);
+    let mut y = [0.0];
+    engine.evaluate(&[2.0], &mut y);
+    assert!(y[0].is_nan());
 }
 
 #[test]

@@ -109,7 +109,7 @@ use crate::model::FunctionBlock;
 use defuzz::Workspace;
 use membership::Vars;
 use norms::MACHEPS;
-use tables::{CBlock, InputVar, OutVar};
+use tables::{CBlock, InputVar, OutVar, ScratchCaps};
 
 pub use error::EngineError;
 pub use plan::Route;
@@ -144,6 +144,8 @@ pub struct Engine {
     routes: Vec<(Route, String)>,
     /// Per defuzzified variable: its route's scratch.
     workspaces: Vec<Workspace>,
+    /// The scratch capacities the workspaces were sized with.
+    caps: ScratchCaps,
 }
 
 impl Engine {
@@ -154,14 +156,7 @@ impl Engine {
         }
         let c = compile::compile(fb)?;
         let n_out = c.outs.len();
-        let mut routes = Vec::with_capacity(n_out);
-        let mut workspaces = Vec::with_capacity(n_out);
-        for (k, o) in c.outs.iter().enumerate() {
-            let acts = plan::ActSet::of(&c.blocks, k);
-            let (route, why) = plan::choose(o, acts, opts.resolution);
-            workspaces.push(Workspace::new(o, route, acts, &c.caps));
-            routes.push((route, why));
-        }
+        let (routes, workspaces) = plan_routes(&c.outs, &c.blocks, opts.resolution, &c.caps);
         Ok(Engine {
             resolution: opts.resolution,
             xin: vec![f64::NAN; c.inputs.len()],
@@ -169,6 +164,7 @@ impl Engine {
             mem: vec![f64::NAN; 2 * n_out],
             routes,
             workspaces,
+            caps: c.caps,
             input_names: c.input_names,
             output_names: c.output_names,
             inputs: c.inputs,
@@ -395,6 +391,36 @@ impl Engine {
             inputs: &self.xin,
             outputs: &self.mem[..self.outs.len()],
         }
+    }
+}
+
+/// Per defuzzified variable: the route the plan chooses, why, and its
+/// workspace.
+fn plan_routes(
+    outs: &[OutVar],
+    blocks: &[CBlock],
+    resolution: Option<usize>,
+    caps: &ScratchCaps,
+) -> (Vec<(Route, String)>, Vec<Workspace>) {
+    let mut routes = Vec::with_capacity(outs.len());
+    let mut workspaces = Vec::with_capacity(outs.len());
+    for (k, o) in outs.iter().enumerate() {
+        let acts = plan::ActSet::of(blocks, k);
+        let (route, why) = plan::choose(o, acts, resolution);
+        workspaces.push(Workspace::new(o, route, acts, caps));
+        routes.push((route, why));
+    }
+    (routes, workspaces)
+}
+
+#[cfg(test)]
+impl Engine {
+    /// Plans the routes again, after a test changed the compiled tables.
+    fn replan(&mut self) {
+        let (routes, workspaces) =
+            plan_routes(&self.outs, &self.blocks, self.resolution, &self.caps);
+        self.routes = routes;
+        self.workspaces = workspaces;
     }
 }
 

@@ -132,10 +132,12 @@ fn clips_or_scales(a: Activation) -> bool {
 pub(crate) fn choose(o: &OutVar, acts: ActSet, resolution: Option<usize>) -> (Route, String) {
     let kind = match o.method {
         Method::Weighted { sum: false } => {
-            return (Route::WeightedAverage, "weighted defuzzifier".into())
+            let why = "Takagi-Sugeno/Tsukamoto: Σ w·z / Σ w over the fired conclusions";
+            return (Route::WeightedAverage, why.into());
         }
         Method::Weighted { sum: true } => {
-            return (Route::WeightedSum, "DEFUZZIFY WeightedSum".into())
+            let why = "Takagi-Sugeno/Tsukamoto: Σ w·z over the fired conclusions";
+            return (Route::WeightedSum, why.into());
         }
         Method::Integral(k) => k,
     };

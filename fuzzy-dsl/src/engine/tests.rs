@@ -502,6 +502,9 @@ fn sweep_and_pairwise_merge_agree() {
                 assert!(fast.outs[0].grid.is_some());
                 let mut slow = fast.clone();
                 slow.outs[0].grid = None;
+                slow.replan();
+                assert_eq!(fast.route_of(0).unwrap().0, Route::PlSweep);
+                assert_eq!(slow.route_of(0).unwrap().0, Route::PlFold);
                 for i in 0..=20 {
                     let x = i as f64 * 0.5;
                     let (a, b) = (eval1(&mut fast, x), eval1(&mut slow, x));
@@ -984,6 +987,9 @@ fn clipped_gaussians_agree_between_the_max_sweep_and_the_generic_path() {
         let mut f_asum = max.clone();
         f_asum.outs[0].agg = SNorm::ProbabilisticSum;
         f_asum.outs[0].accu = Some(SNorm::ProbabilisticSum);
+        f_asum.replan();
+        assert_eq!(max.route_of(0).unwrap().0, Route::ClosedMax);
+        assert_ne!(f_asum.route_of(0).unwrap().0, Route::ClosedMax);
         for x in [0.0, 0.3, 1.5, 4.0, 5.4] {
             let (a, b) = (eval1(&mut max, x), eval1(&mut f_asum, x));
             assert!(
