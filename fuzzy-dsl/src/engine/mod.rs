@@ -144,7 +144,9 @@ pub struct Engine {
     routes: Vec<(Route, String)>,
     /// Per defuzzified variable: its route's scratch.
     workspaces: Vec<Workspace>,
-    /// The scratch capacities the workspaces were sized with.
+    /// The scratch capacities the workspaces were sized with (for tests
+    /// that change the compiled tables and plan again).
+    #[cfg(test)]
     caps: ScratchCaps,
 }
 
@@ -164,6 +166,7 @@ impl Engine {
             mem: vec![f64::NAN; 2 * n_out],
             routes,
             workspaces,
+            #[cfg(test)]
             caps: c.caps,
             input_names: c.input_names,
             output_names: c.output_names,
