@@ -197,8 +197,8 @@ pub(crate) fn quadrature(o: &OutVar, kind: IntegralKind, acts: ActSet) -> (Route
         return if closed {
             (
                 Route::ClosedMax,
-                "COG of Gaussians or Cosines of one width under MAX \
-                 (piecewise curved beyond 16 activations or for ACT other than MIN/PROD)",
+                "COG of Gaussians or Cosines of one width; piecewise curved \
+                 when over 16 activations or an ACT other than MIN/PROD fire",
             )
         } else {
             (
@@ -223,9 +223,8 @@ pub(crate) fn quadrature(o: &OutVar, kind: IntegralKind, acts: ActSet) -> (Route
     if cog && closed && family_sum {
         return (
             Route::ClosedSum,
-            "COG of Gaussians or Cosines of one width under SUM/ASUM \
-             (piecewise quadrature when a PL term, ACT other than MIN/PROD, \
-             or more than 8 ASUM activations fired)",
+            "COG of Gaussians or Cosines of one width; piecewise quadrature \
+             when a PL term, an ACT other than MIN/PROD or over 8 ASUM activations fire",
         );
     }
     let keeps = |a| super::pl::act_keeps_pl(a);
