@@ -45,6 +45,7 @@ impl Curve {
 }
 
 /// At most [`MAX_CLOSED`] activations, each MIN or PROD.
+#[inline]
 pub(crate) fn supported(acts: &[Act]) -> bool {
     acts.len() <= MAX_CLOSED
         && acts
@@ -53,6 +54,7 @@ pub(crate) fn supported(acts: &[Act]) -> bool {
 }
 
 /// The wavenumber `2π/W` of a Cosine family (0 for Gaussians).
+#[inline]
 pub(crate) fn wavenumber(family: Family) -> f64 {
     match family {
         Family::Gaussian => 0.0,
@@ -63,6 +65,7 @@ pub(crate) fn wavenumber(family: Family) -> f64 {
 /// Fills `curves` with one [`Curve`] per activation and returns the
 /// family's [`wavenumber`]; `None` when an activation is neither MIN nor
 /// PROD, a term is not of the family, or there are more than [`MAX_CLOSED`].
+#[inline]
 pub(crate) fn curves_of(
     family: Family,
     terms: &[Mf],
@@ -81,6 +84,7 @@ pub(crate) fn curves_of(
 }
 
 /// The [`Curve`] of activation `a` (MIN or PROD) of the term `t`.
+#[inline]
 pub(crate) fn curve_of(family: Family, k: f64, t: &Mf, a: &Act) -> Option<Curve> {
     let (c, spread) = match t.shape {
         Membership::Gaussian { mean, sigma } => (mean, sigma.abs()),
@@ -123,6 +127,7 @@ pub(crate) fn curve_of(family: Family, k: f64, t: &Mf, a: &Act) -> Option<Curve>
 }
 
 /// `(∫, ∫x·)` of the curve (not clipped) over `[a, b]`.
+#[inline]
 pub(crate) fn curve_area_moment(family: Family, q: &Curve, a: f64, b: f64) -> (f64, f64) {
     match family {
         Family::Gaussian => {
@@ -134,6 +139,7 @@ pub(crate) fn curve_area_moment(family: Family, q: &Curve, a: f64, b: f64) -> (f
 
 /// `cosine_area_moment` of a Cosine curve, without trigonometry at the
 /// ends that are its clip points or the ends of its support.
+#[inline]
 fn cosine_piece(k: f64, q: &Curve, a: f64, b: f64) -> (f64, f64) {
     let (lo, hi) = (q.c - q.spread, q.c + q.spread);
     if b <= lo || a >= hi {
@@ -169,6 +175,7 @@ fn cosine_piece(k: f64, q: &Curve, a: f64, b: f64) -> (f64, f64) {
 }
 
 /// Half the width of the set where `curve ≥ v` (`0 < v < s`), around its centre.
+#[inline]
 pub(crate) fn half_width_at(family: Family, k: f64, curve: &Curve, ln_v: f64, v: f64) -> f64 {
     match family {
         Family::Gaussian => curve.spread * (2.0 * (curve.ln_s - ln_v)).max(0.0).sqrt(),

@@ -4,11 +4,13 @@
 use super::tol::Tol;
 
 /// fuzzylite `Gaussian::membership`, times `h`.
+#[inline]
 pub(crate) fn gaussian(h: f64, (mean, sigma): (f64, f64), x: f64) -> f64 {
     h * ((-(x - mean) * (x - mean)) / (2.0 * sigma * sigma)).exp()
 }
 
 /// fuzzylite `GaussianProduct::membership`, times `h`.
+#[inline]
 pub(crate) fn gaussian_product(
     h: f64,
     (ma, sa, mb, sb): (f64, f64, f64, f64),
@@ -27,11 +29,13 @@ pub(crate) fn gaussian_product(
 }
 
 /// fuzzylite `Bell::membership`, times `h`.
+#[inline]
 pub(crate) fn bell(h: f64, (center, width, slope): (f64, f64, f64), x: f64) -> f64 {
     h * (1.0 / (1.0 + ((x - center) / width).abs().powf(2.0 * slope)))
 }
 
 /// fuzzylite `Cosine::membership`, times `h`.
+#[inline]
 pub(crate) fn cosine(h: f64, (center, width): (f64, f64), x: f64, t: Tol) -> f64 {
     if t.lt(x, center - 0.5 * width) || t.gt(x, center + 0.5 * width) {
         return h * 0.0;
@@ -41,11 +45,13 @@ pub(crate) fn cosine(h: f64, (center, width): (f64, f64), x: f64, t: Tol) -> f64
 }
 
 /// fuzzylite `Spike::membership`, times `h`.
+#[inline]
 pub(crate) fn spike(h: f64, (center, width): (f64, f64), x: f64) -> f64 {
     h * (-(10.0 / width * (x - center)).abs()).exp()
 }
 
 /// fuzzylite `Concave::membership`, times `h`.
+#[inline]
 pub(crate) fn concave(h: f64, (inflection, end): (f64, f64), x: f64, t: Tol) -> f64 {
     if t.le(inflection, end) {
         if t.lt(x, end) {

@@ -2,6 +2,7 @@
 //! knots with the same `x` are a jump): evaluation and restriction.
 
 /// Evaluates knots (flat extension) at `x`, taking the right limit at a jump.
+#[inline]
 pub(crate) fn knots_right(k: &[(f64, f64)], x: f64) -> f64 {
     // Last index with k.x <= x.
     let n = k.partition_point(|p| p.0 <= x);
@@ -16,6 +17,7 @@ pub(crate) fn knots_right(k: &[(f64, f64)], x: f64) -> f64 {
 }
 
 /// Evaluates knots (flat extension) at `x`, taking the left limit at a jump.
+#[inline]
 pub(crate) fn knots_left(k: &[(f64, f64)], x: f64) -> f64 {
     // First index with k.x >= x.
     let j = k.partition_point(|p| p.0 < x);
@@ -42,6 +44,7 @@ pub(crate) fn interp(p0: (f64, f64), p1: (f64, f64), x: f64) -> f64 {
 
 /// Restricts knots to `[lo, hi]` (`lo < hi`): the result starts at `lo` with
 /// the right limit there and ends at `hi` with the left limit.
+#[inline]
 pub(crate) fn restrict(k: &[(f64, f64)], lo: f64, hi: f64) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(k.len() + 2);
     out.push((lo, knots_right(k, lo)));

@@ -6,6 +6,7 @@ use crate::engine::norms::fl_min;
 use crate::model::Membership;
 
 /// fuzzylite `Discrete::membership` over points sorted by x.
+#[inline]
 pub(crate) fn discrete(pts: &[(f64, f64)], x: f64, t: Tol) -> f64 {
     let n = pts.len();
     if n == 0 {
@@ -32,6 +33,7 @@ pub(crate) fn discrete(pts: &[(f64, f64)], x: f64, t: Tol) -> f64 {
 }
 
 /// Returns `h·μ` as fuzzylite writes it (`h * (…)`), keeping its rounding.
+#[inline]
 pub(crate) fn triangle(h: f64, (a, b, c): (f64, f64, f64), x: f64, t: Tol) -> f64 {
     if t.lt(x, a) || t.gt(x, c) {
         return h * 0.0;
@@ -52,6 +54,7 @@ pub(crate) fn triangle(h: f64, (a, b, c): (f64, f64, f64), x: f64, t: Tol) -> f6
 }
 
 /// fuzzylite `Trapezoid::membership`, times `h`.
+#[inline]
 pub(crate) fn trapezoid(h: f64, (a, b, c, d): (f64, f64, f64, f64), x: f64, t: Tol) -> f64 {
     if t.lt(x, a) || t.gt(x, d) {
         return h * 0.0;
@@ -78,6 +81,7 @@ pub(crate) fn trapezoid(h: f64, (a, b, c, d): (f64, f64, f64, f64), x: f64, t: T
 }
 
 /// fuzzylite `Rectangle::membership`, times `h`.
+#[inline]
 pub(crate) fn rectangle(h: f64, (start, end): (f64, f64), x: f64, t: Tol) -> f64 {
     if t.ge(x, start) && t.le(x, end) {
         h * 1.0
@@ -87,6 +91,7 @@ pub(crate) fn rectangle(h: f64, (start, end): (f64, f64), x: f64, t: Tol) -> f64
 }
 
 /// fuzzylite `Ramp::membership`, times `h`.
+#[inline]
 pub(crate) fn ramp(h: f64, (start, end): (f64, f64), x: f64, t: Tol) -> f64 {
     if t.eq(start, end) {
         return h * 0.0;
@@ -111,6 +116,7 @@ pub(crate) fn ramp(h: f64, (start, end): (f64, f64), x: f64, t: Tol) -> f64 {
 }
 
 /// fuzzylite `Binary::membership`, times `h`.
+#[inline]
 pub(crate) fn binary(h: f64, (start, direction): (f64, f64), x: f64, t: Tol) -> f64 {
     if direction > start && t.ge(x, start) {
         return h * 1.0;
@@ -124,6 +130,7 @@ pub(crate) fn binary(h: f64, (start, direction): (f64, f64), x: f64, t: Tol) -> 
 /// The knots `(x, μ)` (height `h` applied, flat extension beyond both ends)
 /// of a piecewise-linear shape; `None` for the others. Infinite ends are
 /// left out (the caller rejects what stays non-finite).
+#[inline]
 pub(crate) fn knots(shape: &Membership, h: f64) -> Option<Vec<(f64, f64)>> {
     Some(match *shape {
         Membership::Points(ref pts) | Membership::Discrete(ref pts) => {
@@ -168,6 +175,7 @@ pub(crate) fn knots(shape: &Membership, h: f64) -> Option<Vec<(f64, f64)>> {
     })
 }
 
+#[inline]
 fn trapezoid_knots(h: f64, (a, b, c, d): (f64, f64, f64, f64)) -> Vec<(f64, f64)> {
     let mut v = Vec::new();
     if a > f64::NEG_INFINITY {
@@ -188,6 +196,7 @@ fn trapezoid_knots(h: f64, (a, b, c, d): (f64, f64, f64, f64)) -> Vec<(f64, f64)
     v
 }
 
+#[inline]
 fn rectangle_knots(h: f64, (start, end): (f64, f64)) -> Vec<(f64, f64)> {
     let mut v = Vec::new();
     if end < start {
