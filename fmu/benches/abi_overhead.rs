@@ -2,7 +2,7 @@
 //!
 //! `cargo bench -p fmu --bench abi_overhead` loads `libfmu.so` (the binary of
 //! every FMU) with `libloading`, runs fig 15 through `fmi2DoStep` + `fmi2GetReal`
-//! of the pose, and runs the same scenario natively with `robot::sim::Simulation`.
+//! of the pose, and runs the same scenario natively with `robot::simulation::sim::Simulation`.
 //! Both must end at the same position, bit for bit. It prints ns per step for
 //! both and their ratio, and exits 1 when the ratio exceeds 1.2 (the goal).
 
@@ -71,13 +71,14 @@ fn main() {
     let exe = std::env::current_exe().unwrap();
     let lib_path = fmu::package::find_library(&exe).expect("libfmu.so");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
-    let scenario = robot::scenario::Scenario::load(&root.join("scenarios/fig15.toml")).unwrap();
+    let scenario =
+        robot::simulation::scenario::Scenario::load(&root.join("scenarios/fig15.toml")).unwrap();
 
     // Native.
     let mut native_best = f64::INFINITY;
     let mut native_final = (0.0, 0.0);
     for _ in 0..REPEATS {
-        let mut sim = robot::sim::Simulation::new(&scenario, false).unwrap();
+        let mut sim = robot::simulation::sim::Simulation::new(&scenario, false).unwrap();
         let t0 = Instant::now();
         for _ in 0..STEPS {
             sim.step();

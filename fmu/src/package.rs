@@ -166,7 +166,7 @@ pub fn packed_models() -> Result<Vec<ModelInfo>, String> {
     models.push(crate::models::fuzzy_controller::info(
         crate::models::fuzzy_controller::DEFAULT_NAME,
         crate::models::robot_fmu::RULES_FILE,
-        robot::controller::NAVIGATION_FCL,
+        robot::control::fuzzy::NAVIGATION_FCL,
     )?);
     Ok(models)
 }

@@ -226,7 +226,7 @@ fn malformed_parameters_fail_initialization_with_a_reason() {
 
 #[test]
 fn fuzzy_controller_is_found_from_its_resource_and_a_corrupt_one_is_refused() {
-    let text = robot::controller::NAVIGATION_FCL;
+    let text = robot::control::fuzzy::NAVIGATION_FCL;
     let info =
         fmu::models::fuzzy_controller::info("FuzzyController", "navigation.fcl", text).unwrap();
     let dir = resources(&info, "fc");

@@ -4,10 +4,10 @@
 //! N and index; the crossover sets `obstacles::GRID_THRESHOLD`.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
-use robot::geometry::Segment;
-use robot::kinematics::Pose;
-use robot::obstacles::{IndexKind, ObstacleMap};
-use robot::sensors::SensorParams;
+use robot::blocks::kinematics::Pose;
+use robot::blocks::sensors::SensorParams;
+use robot::world::geometry::Segment;
+use robot::world::obstacles::{IndexKind, ObstacleMap};
 
 fn splitmix(state: &mut u64) -> f64 {
     *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);

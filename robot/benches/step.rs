@@ -7,11 +7,11 @@
 //!   arrival stop disabled; 600 s divided by this time is the real-time factor.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use robot::controller::{FuzzyNavigator, NAVIGATION_FCL};
-use robot::reactive::NavInput;
-use robot::robot::{Robot, RobotState};
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::control::fuzzy::{FuzzyNavigator, NAVIGATION_FCL};
+use robot::control::reactive::NavInput;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
+use robot::vehicle::{Robot, RobotState};
 use std::path::Path;
 
 fn fig15() -> Scenario {

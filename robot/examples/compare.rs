@@ -3,10 +3,10 @@
 //!
 //! `cargo run --release -p robot --example compare [FIELDS]` (default 100 per kind).
 
-use robot::fields::{clutter_field, wall_field};
-use robot::memory::MemoryParams;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::control::memory::MemoryParams;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
+use robot::world::fields::{clutter_field, wall_field};
 
 /// Makes the scenario TOML of one field from a seed.
 type Generator = fn(u64) -> String;
@@ -35,7 +35,7 @@ fn main() {
                 spec.config.memory = MemoryParams::NONE;
             }
             for spec in &mut reactive.robots {
-                spec.config = robot::robot::reactive_config();
+                spec.config = robot::vehicle::reactive_config();
             }
             for (k, s) in [base, no_memory, reactive].iter().enumerate() {
                 counts[k] += u32::from(Simulation::new(s, false).expect("builds").run().reached);

@@ -6,8 +6,8 @@
 //! busy machine does not inflate the way it inflates wall time), and the factors
 //! 600 s / time.
 
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
 use std::path::Path;
 use std::time::Instant;
 
@@ -29,7 +29,7 @@ fn main() {
     fuzzy.t_max = 600.0;
     let mut reactive = fuzzy.clone();
     for spec in &mut reactive.robots {
-        spec.config = robot::robot::reactive_config();
+        spec.config = robot::vehicle::reactive_config();
     }
     for (label, s) in [("fuzzy", &fuzzy), ("reactive", &reactive)] {
         let (wall0, cpu0) = (Instant::now(), cpu_seconds());

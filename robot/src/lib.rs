@@ -2,13 +2,27 @@
 //! kinematics, distance sensors, position and direction, the fuzzy navigation
 //! controller and leader-follower formations. No FMI dependency.
 //!
-//! The blocks of the paper's fig. 1 are separate modules with small, serializable
-//! state and pure step functions: [`kinematics`] (WMRD), [`sensors`] (DS, over an
-//! [`obstacles::ObstacleMap`]), [`position`] (P&D), [`memory`] (this model's sensor
-//! memory), [`controller`] (the fuzzy controller of `rules/navigation.fcl`, or the
-//! [`reactive`] baseline). [`robot::Robot`] chains them; [`sim::Simulation`] runs a
-//! [`scenario::Scenario`] and reports [`metrics::Metrics`], a [`svg`] figure and a
-//! [`csv`] time series. Conventions and deviations from the paper: `docs/robot.md`.
+//! The folders follow the paper's fig. 1, and dependencies run one way, from the
+//! world up to the simulation:
+//!
+//! * [`world`]: what the robot moves in: [`world::geometry`], the segment
+//!   [`world::obstacles`] and random obstacle [`world::fields`];
+//! * [`blocks`]: the paper's blocks with small, serializable state and pure step
+//!   functions: [`blocks::kinematics`] (WMRD), [`blocks::sensors`] (DS, a
+//!   [`blocks::sensors::SensorSet`] of rays) and [`blocks::position`] (P&D);
+//! * [`control`]: the controllers: [`control::fuzzy`] (the fuzzy controller of
+//!   `rules/navigation.fcl`), the [`control::reactive`] baseline, this model's
+//!   [`control::memory`] and [`control::reflex`], and the leader-follower
+//!   [`control::formation`] controllers;
+//! * [`vehicle`]: [`vehicle::Robot`] chains the blocks and a controller;
+//! * [`simulation`]: [`simulation::sim::Simulation`] runs a
+//!   [`simulation::scenario::Scenario`] (and its formation) and reports
+//!   [`simulation::metrics::Metrics`], an SVG figure and a CSV time series
+//!   ([`simulation::output`]).
+//!
+//! [`error`] holds the parameter error every block and controller reports, and
+//! [`rng`] the one seeded generator. Conventions and deviations from the paper:
+//! `docs/robot.md`.
 //!
 //! ```
 //! let text = r#"
@@ -21,25 +35,14 @@
 //! name = "leader"
 //! start = [0.0, 0.0, 0.0]
 //! "#;
-//! let scenario = robot::scenario::Scenario::parse(text, "demo.toml", None).unwrap();
-//! let metrics = robot::sim::Simulation::new(&scenario, false).unwrap().run();
+//! let scenario = robot::simulation::scenario::Scenario::parse(text, "demo.toml", None).unwrap();
+//! let metrics = robot::simulation::sim::Simulation::new(&scenario, false).unwrap().run();
 //! assert!(metrics.reached, "{metrics:?}");
 //! ```
 
-pub mod controller;
-pub mod csv;
-pub mod fields;
-pub mod formation;
-pub mod geometry;
-pub mod kinematics;
-pub mod memory;
-pub mod metrics;
-pub mod obstacles;
-pub mod position;
-pub mod reactive;
-pub mod reflex;
-pub mod robot;
-pub mod scenario;
-pub mod sensors;
-pub mod sim;
-pub mod svg;
+pub mod blocks;
+pub mod control;
+pub mod rng;
+pub mod simulation;
+pub mod vehicle;
+pub mod world;

@@ -2,11 +2,11 @@
 //! 18-20, reconstructed obstacles for 19 and 20), the ready-made multi-robot
 //! formations, a lossy link, and unseen sparse obstacle fields.
 
-use robot::formation::{C2Target, DropPolicy, FormationMetrics, LinkConfig};
-use robot::geometry::Segment;
-use robot::metrics::Metrics;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::control::formation::{C2Target, DropPolicy, FormationMetrics, LinkConfig};
+use robot::simulation::metrics::Metrics;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
+use robot::world::geometry::Segment;
 use std::path::PathBuf;
 
 fn scenario(name: &str) -> Scenario {
@@ -180,7 +180,7 @@ fn the_column_and_the_line_succeed() {
 /// target (so the follower's slot is free there too). The leader starts facing the
 /// target ±30°, the follower in the paper's slot. Written as scenario TOML.
 fn sparse_field(seed: u64, n: usize) -> String {
-    let mut r = robot::fields::Rng::new(seed ^ 0xF0F0_1234_5678_9ABC);
+    let mut r = robot::world::fields::Rng::new(seed ^ 0xF0F0_1234_5678_9ABC);
     let bearing = r.uniform() * std::f64::consts::TAU;
     let dist = 350.0 + 150.0 * r.uniform();
     let (ux, uy) = (bearing.sin(), bearing.cos());
@@ -204,15 +204,19 @@ fn sparse_field(seed: u64, n: usize) -> String {
         }
         if walls
             .iter()
-            .any(|o| robot::fields::segments_distance(o, &w) < 80.0)
+            .any(|o| robot::world::fields::segments_distance(o, &w) < 80.0)
         {
             continue;
         }
         walls.push(w);
     }
     let heading = bearing + (r.uniform() - 0.5) * 60f64.to_radians();
-    let slot =
-        robot::formation::reference_point(0.0, 0.0, heading, robot::formation::Offset::PAPER);
+    let slot = robot::control::formation::reference_point(
+        0.0,
+        0.0,
+        heading,
+        robot::control::formation::Offset::PAPER,
+    );
     let rows: Vec<String> = walls
         .iter()
         .map(|w| format!("  [{}, {}, {}, {}],", w.a.x, w.a.y, w.b.x, w.b.y))

@@ -1,10 +1,10 @@
 //! The paper's single-robot scenarios (figs 15-17) at the default parameters, with
 //! the start heading perturbed, and at other step sizes.
 
-use robot::kinematics::Pose;
-use robot::metrics::Metrics;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::blocks::kinematics::Pose;
+use robot::simulation::metrics::Metrics;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
 use std::path::PathBuf;
 
 fn load(name: &str) -> Scenario {
@@ -102,7 +102,7 @@ fn without_memory_fig15_is_not_reached() {
     // The sensor memory is what makes fig 15 work: the same rules without it
     // clip a wall end (see docs/robot.md).
     let mut s = load("fig15");
-    s.robots[0].config.memory = robot::memory::MemoryParams::NONE;
+    s.robots[0].config.memory = robot::control::memory::MemoryParams::NONE;
     let m = run(&s);
     assert!(!m.reached, "expected a failure without memory: {m:?}");
 }
@@ -111,7 +111,7 @@ fn without_memory_fig15_is_not_reached() {
 fn reactive_baseline_clips_wall_ends_on_the_paper_figures() {
     for name in ["fig15", "fig16", "fig17"] {
         let mut s = load(name);
-        s.robots[0].config = robot::robot::reactive_config();
+        s.robots[0].config = robot::vehicle::reactive_config();
         let m = run(&s);
         assert!(m.robots[0].collisions > 0, "{name}: {m:?}");
     }

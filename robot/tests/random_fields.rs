@@ -1,13 +1,13 @@
 //! Unseen random obstacle fields: the fuzzy controller (with its sensor memory)
 //! against the reactive baseline with a short memory, both with the same three rays.
 //!
-//! The fields come from `robot::fields` with seeds that were not used while tuning
+//! The fields come from `robot::world::fields` with seeds that were not used while tuning
 //! the rules (tuning used other generators and seeds); each is written as scenario
 //! TOML and parsed before it runs.
 
-use robot::fields::wall_field;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
+use robot::world::fields::wall_field;
 
 fn reached(scenario: &Scenario) -> bool {
     Simulation::new(scenario, false).unwrap().run().reached
@@ -21,7 +21,7 @@ fn fuzzy_beats_the_reactive_baseline_on_unseen_wall_fields() {
         let s = Scenario::parse(&text, "field.toml", None).unwrap_or_else(|e| panic!("{e}"));
         let mut r = s.clone();
         for spec in &mut r.robots {
-            spec.config = robot::robot::reactive_config();
+            spec.config = robot::vehicle::reactive_config();
         }
         total += 1;
         fuzzy += u32::from(reached(&s));

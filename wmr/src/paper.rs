@@ -7,10 +7,10 @@
 //! the list of deviations from the paper (from `docs/deviations.md`).
 
 use indicatif::{ProgressBar, ProgressStyle};
-use robot::metrics::Metrics;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
-use robot::svg::Figure;
+use robot::simulation::metrics::Metrics;
+use robot::simulation::output::svg::Figure;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

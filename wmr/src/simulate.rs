@@ -3,9 +3,9 @@
 //! Exit status: 0 when the run completed (whether or not the target was reached:
 //! the metrics say), 1 when the scenario or an output file is bad.
 
-use robot::metrics::Metrics;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::simulation::metrics::Metrics;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -42,11 +42,11 @@ fn simulate(args: &Args) -> Result<(), String> {
     let mut sim = Simulation::new(&scenario, record)?;
     let metrics = sim.run();
     if let Some(path) = &args.svg {
-        let svg = robot::svg::Figure::from_simulation(&sim).render();
+        let svg = robot::simulation::output::svg::Figure::from_simulation(&sim).render();
         std::fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if let Some(path) = &args.csv {
-        std::fs::write(path, robot::csv::render(&sim))
+        std::fs::write(path, robot::simulation::output::csv::render(&sim))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if args.json {

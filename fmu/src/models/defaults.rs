@@ -2,7 +2,7 @@
 //! run with its defaults is the scenario (and fmpy's SSP runner, which cannot set
 //! String parameters, still sees fig 16's obstacles).
 
-use robot::scenario::Scenario;
+use robot::simulation::scenario::Scenario;
 
 /// `scenarios/fig16.toml`, compiled in.
 pub const FIG16_TOML: &str = include_str!("../../../scenarios/fig16.toml");

@@ -6,11 +6,11 @@ use crate::meta::{ModelInfo, Value, VarType, Variable};
 use crate::model::{Log, Model, ModelError};
 use crate::registry::ModelKind;
 use crate::values::Values;
-use robot::kinematics::{KinematicsParams, Pose};
-use robot::memory::{MemoryParams, MemoryState};
-use robot::obstacles::ObstacleMap;
-use robot::robot::wheel_travel;
-use robot::sensors::SensorParams;
+use robot::blocks::kinematics::{KinematicsParams, Pose};
+use robot::blocks::sensors::SensorParams;
+use robot::control::memory::{MemoryParams, MemoryState};
+use robot::vehicle::wheel_travel;
+use robot::world::obstacles::ObstacleMap;
 
 /// Value references.
 pub mod vr {
@@ -207,7 +207,7 @@ impl DistanceSensor {
             &self.state.memory,
             &pose,
             radius,
-            radius + robot::sensors::CORRIDOR_MARGIN,
+            radius + robot::blocks::sensors::CORRIDOR_MARGIN,
             self.sensors.range,
             &mut view,
         );

@@ -1,5 +1,5 @@
 //! `Formation`: a leader and its followers (fig 19 by default), stepped by the
-//! same `robot::sim::Simulation` as `wmr simulate`. Variables are named after the
+//! same `robot::simulation::sim::Simulation` as `wmr simulate`. Variables are named after the
 //! scenario's robots: `leader.x`, `follower1.x`, `follower1.mode`, …
 //!
 //! The followers' internal state (link, switch, controller memory) is not
@@ -13,11 +13,11 @@ use crate::meta::{ModelInfo, Value, VarType, Variable, Vr};
 use crate::model::{Context, Log, Model, ModelError};
 use crate::registry::ModelKind;
 use crate::values::Values;
-use robot::controller::NAVIGATION_FCL;
-use robot::formation::{reference_point, Offset};
-use robot::kinematics::Pose;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::blocks::kinematics::Pose;
+use robot::control::formation::{reference_point, Offset};
+use robot::control::fuzzy::NAVIGATION_FCL;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
 
 /// `scenarios/fig19.toml`, compiled in: the default formation.
 pub const FIG19_TOML: &str = include_str!("../../../scenarios/fig19.toml");

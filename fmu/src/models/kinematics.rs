@@ -1,11 +1,11 @@
 //! `Kinematics`: the WMRD block (equations 1-3 of the paper), integrated exactly
-//! along the arc over each communication step by `robot::kinematics`.
+//! along the arc over each communication step by `robot::blocks::kinematics`.
 
 use crate::meta::{ModelInfo, Value, VarType, Variable};
 use crate::model::{Log, Model, ModelError};
 use crate::registry::ModelKind;
 use crate::values::Values;
-use robot::kinematics::{KinematicsParams, Pose};
+use robot::blocks::kinematics::{KinematicsParams, Pose};
 
 /// Value references.
 pub mod vr {

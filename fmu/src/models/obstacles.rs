@@ -1,6 +1,6 @@
 //! The `obstacles` String parameter: segments `"x1 y1 x2 y2; x1 y1 x2 y2; …"` in cm.
 
-use robot::geometry::Segment;
+use robot::world::geometry::Segment;
 
 /// Parses `"x1 y1 x2 y2; …"` (numbers separated by spaces or commas, segments
 /// by `;`; an empty string or empty segments mean none). Errors name the segment.

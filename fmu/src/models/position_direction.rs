@@ -1,11 +1,11 @@
-//! `PositionDirection`: distance and bearing error to the target (`robot::position`).
+//! `PositionDirection`: distance and bearing error to the target (`robot::blocks::position`).
 
 use crate::meta::{ModelInfo, Value, VarType, Variable};
 use crate::model::{Log, Model, ModelError};
 use crate::registry::ModelKind;
 use crate::values::Values;
-use robot::kinematics::Pose;
-use robot::position::position_direction;
+use robot::blocks::kinematics::Pose;
+use robot::blocks::position::position_direction;
 
 /// Value references.
 pub mod vr {

@@ -1,5 +1,5 @@
 //! `Robot`: the complete WMR (sensors → memory → P&D → fuzzy navigation →
-//! kinematics), stepped by the same `robot::sim::Simulation` that `wmr simulate`
+//! kinematics), stepped by the same `robot::simulation::sim::Simulation` that `wmr simulate`
 //! runs, so both give the same trajectory.
 //!
 //! Timing of the outputs at a communication point t: the pose (`x`, `y`,
@@ -15,14 +15,15 @@ use crate::meta::{ModelInfo, Value, VarType, Variable};
 use crate::model::{Context, Log, Model, ModelError};
 use crate::registry::ModelKind;
 use crate::values::Values;
-use robot::controller::NAVIGATION_FCL;
-use robot::kinematics::{KinematicsParams, Pose};
-use robot::position::position_direction;
-use robot::reflex::ReflexParams;
-use robot::robot::{ControllerSpec, RobotConfig, RobotState, Signals};
-use robot::scenario::Scenario;
-use robot::sensors::SensorParams;
-use robot::sim::{RobotStats, Simulation};
+use robot::blocks::kinematics::{KinematicsParams, Pose};
+use robot::blocks::position::position_direction;
+use robot::blocks::sensors::SensorParams;
+use robot::control::fuzzy::NAVIGATION_FCL;
+use robot::control::reflex::ReflexParams;
+use robot::simulation::fleet::RobotStats;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
+use robot::vehicle::{ControllerSpec, RobotConfig, RobotState, Signals};
 use std::path::{Path, PathBuf};
 
 /// Value references.

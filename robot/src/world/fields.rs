@@ -8,7 +8,7 @@
 //! away in a random direction, keep obstacles 25-30 cm from the start and the target,
 //! and keep gaps between obstacles wide enough for a 10 cm robot.
 
-use crate::geometry::{ray_segment, Segment};
+use crate::world::geometry::{ray_segment, Segment};
 use nalgebra::Point2;
 
 /// SplitMix64: a small seeded generator, uniform in [0, 1).
@@ -127,7 +127,7 @@ pub fn clutter_field(seed: u64, n: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Scenario;
+    use crate::simulation::scenario::Scenario;
 
     #[test]
     fn fields_parse_and_respect_their_gaps() {

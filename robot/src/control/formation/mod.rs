@@ -11,8 +11,6 @@ pub mod controller;
 pub mod follower;
 pub mod link;
 pub mod reference;
-pub mod rng;
-pub mod run;
 pub mod spec;
 pub mod stats;
 pub mod switching;

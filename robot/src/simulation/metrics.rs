@@ -31,7 +31,7 @@ pub struct Metrics {
     pub formation_rms_cm: Option<f64>,
     /// Formation details; present only for a run with followers.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub formation: Option<crate::formation::FormationMetrics>,
+    pub formation: Option<crate::control::formation::FormationMetrics>,
 }
 
 /// Metrics of one robot.

@@ -12,124 +12,18 @@
 //! * **path length**: the sum of the step chords;
 //! * **arrival**: the first time the centre is within [`ARRIVAL_RADIUS`] of the target
 //!   (a follower: of its slot, once the leader has stopped; see
-//!   [`crate::formation::run`], which also chooses each follower's controller).
+//!   [`crate::simulation::formation`], which also chooses each follower's controller).
 //!
 //! The run ends when every robot has arrived, or at `t_max`.
 
-use crate::geometry::Disc;
-use crate::kinematics::Pose;
-use crate::metrics::{Metrics, RobotMetrics};
-use crate::obstacles::ObstacleMap;
-use crate::robot::{Robot, RobotState, Signals};
-use crate::scenario::{RobotSpec, Scenario};
-
-/// Arrival tolerance, cm.
-pub const ARRIVAL_RADIUS: f64 = 5.0;
-
-/// Per-robot statistics of a run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RobotStats {
-    /// Collision events with segments.
-    pub obstacle_collisions: u32,
-    /// Collision events with other robots.
-    pub robot_collisions: u32,
-    /// Whether the body touches something now.
-    pub in_contact: bool,
-    /// Minimum clearance so far, cm (`INFINITY` when there was nothing to clear).
-    pub min_clearance: f64,
-    /// Distance travelled, cm.
-    pub path_length: f64,
-    /// Time of arrival within [`ARRIVAL_RADIUS`], s.
-    pub arrived_at: Option<f64>,
-}
-
-impl Default for RobotStats {
-    fn default() -> Self {
-        RobotStats {
-            obstacle_collisions: 0,
-            robot_collisions: 0,
-            in_contact: false,
-            min_clearance: f64::INFINITY,
-            path_length: 0.0,
-            arrived_at: None,
-        }
-    }
-}
-
-impl RobotStats {
-    /// All collision events.
-    pub fn collisions(&self) -> u32 {
-        self.obstacle_collisions + self.robot_collisions
-    }
-}
-
-/// The columns of a trace: `t, x, y, theta, e1..en, delta_d, delta_theta, v_l, v_r`,
-/// then the memory outputs `m1..mn`.
-pub fn trace_columns(n_rays: usize) -> Vec<String> {
-    let mut c: Vec<String> = ["t", "x", "y", "theta"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    c.extend((1..=n_rays).map(|i| format!("e{i}")));
-    c.extend(
-        ["delta_d", "delta_theta", "v_l", "v_r"]
-            .iter()
-            .map(|s| s.to_string()),
-    );
-    c.extend((1..=n_rays).map(|i| format!("m{i}")));
-    c
-}
-
-/// A recorded time series, one row per step (flat, row-major).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Trace {
-    /// Column names, see [`trace_columns`].
-    pub columns: Vec<String>,
-    /// Row-major values.
-    pub values: Vec<f64>,
-}
-
-impl Trace {
-    /// The rows.
-    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
-        self.values.chunks(self.columns.len().max(1))
-    }
-
-    fn push(&mut self, t: f64, pose: &Pose, sig: &Signals) {
-        self.values.extend([t, pose.x, pose.y, pose.theta]);
-        self.values.extend_from_slice(&sig.raw);
-        self.values.extend([
-            sig.bearing.delta_d,
-            sig.bearing.delta_theta,
-            sig.v_left,
-            sig.v_right,
-        ]);
-        self.values.extend_from_slice(&sig.memory);
-    }
-}
-
-/// One robot in a simulation.
-#[derive(Debug)]
-pub struct SimRobot {
-    /// Name from the scenario.
-    pub name: String,
-    /// Start pose.
-    pub start: Pose,
-    /// The robot (parameters and controller).
-    pub robot: Robot,
-    /// Its state.
-    pub state: RobotState,
-    /// Where it is going, cm.
-    pub target: [f64; 2],
-    /// Statistics so far.
-    pub stats: RobotStats,
-    /// Signals of the last step.
-    pub signals: Signals,
-    /// The recorded trace (when recording).
-    pub trace: Option<Trace>,
-    /// The formation role of a follower (see [`crate::formation::run`]).
-    pub follower: Option<crate::formation::Follower>,
-}
+use super::fleet::{trace_columns, RobotStats, SimRobot, Trace, ARRIVAL_RADIUS};
+use super::formation;
+use super::metrics::{Metrics, RobotMetrics};
+use super::scenario::{RobotSpec, Scenario};
+use crate::control::formation::Broadcast;
+use crate::vehicle::Robot;
+use crate::world::geometry::Disc;
+use crate::world::obstacles::ObstacleMap;
 
 /// A running simulation.
 #[derive(Debug)]
@@ -149,7 +43,7 @@ pub struct Simulation {
     /// The robots.
     pub robots: Vec<SimRobot>,
     discs: Vec<Disc>,
-    packets: Vec<crate::formation::Broadcast>,
+    packets: Vec<Broadcast>,
 }
 
 impl Simulation {
@@ -185,7 +79,7 @@ impl Simulation {
                 follower: None,
             });
         }
-        crate::formation::run::attach(scenario, &mut robots)?;
+        formation::attach(scenario, &mut robots)?;
         let mut sim = Simulation {
             name: scenario.name.clone(),
             map: ObstacleMap::new(scenario.obstacles.clone()),
@@ -216,7 +110,7 @@ impl Simulation {
         self.discs.clear();
         self.discs
             .extend(self.robots.iter().map(|r| r.robot.body(&r.state)));
-        crate::formation::run::broadcasts(self.t, self.steps, &self.robots, &mut self.packets);
+        formation::broadcasts(self.t, self.steps, &self.robots, &mut self.packets);
         for (i, r) in self.robots.iter_mut().enumerate() {
             if let Some(f) = &mut r.follower {
                 r.target = f.receive(self.t, self.packets[f.followed()], &r.state.pose);
@@ -236,7 +130,7 @@ impl Simulation {
                 let last = self.discs.len() - 1;
                 self.discs.swap(i, last);
             }
-            let (vl, vr) = crate::formation::run::select(r, vl, vr, self.dt);
+            let (vl, vr) = formation::select(r, vl, vr, self.dt);
             if let Some(trace) = &mut r.trace {
                 trace.push(self.t, &r.state.pose, &r.signals);
             }
@@ -284,7 +178,7 @@ impl Simulation {
                 }
             }
         }
-        crate::formation::run::observe(self.t, &mut self.robots);
+        formation::observe(self.t, &mut self.robots);
     }
 
     /// Runs to the end and returns the metrics.
@@ -324,7 +218,7 @@ impl Simulation {
         } else {
             self.t
         };
-        let formation = crate::formation::run::metrics(&self.robots);
+        let formation = formation::metrics(&self.robots);
         Metrics {
             name: self.name.clone(),
             reached: robots.iter().all(|r| r.reached),

@@ -1,14 +1,13 @@
-//! The navigation controllers: the fuzzy controller of `rules/navigation.fcl`
-//! (paper §4.1-4.2) and the reactive baseline of [`crate::reactive`].
+//! The fuzzy navigation controller of `rules/navigation.fcl` (paper §4.1-4.2).
 //!
 //! The fuzzy controller reads the FCL variables `left`, `front`, `right` (cm),
 //! `delta_d` (cm) and `delta_theta` (rad) and writes `v_left`, `v_right` (cm/s).
 //! Any rule file with these variable names can replace the bundled one.
 
-use crate::reactive::{NavInput, ReactiveParams};
+use crate::control::reactive::NavInput;
 
 /// The bundled navigation rules (`rules/navigation.fcl`).
-pub const NAVIGATION_FCL: &str = include_str!("../../rules/navigation.fcl");
+pub const NAVIGATION_FCL: &str = include_str!("../../../rules/navigation.fcl");
 
 /// Input variable names, in [`NavInput`] order.
 pub const INPUT_NAMES: [&str; 5] = ["left", "front", "right", "delta_d", "delta_theta"];
@@ -114,25 +113,5 @@ impl FuzzyNavigator {
             self.outputs[self.output_pos[0]],
             self.outputs[self.output_pos[1]],
         )
-    }
-}
-
-/// Either navigation controller.
-#[derive(Debug)]
-pub enum Navigator {
-    /// The fuzzy controller.
-    Fuzzy(FuzzyNavigator),
-    /// The reactive baseline.
-    Reactive(ReactiveParams),
-}
-
-impl Navigator {
-    /// Wheel speeds `(v_left, v_right)` for `input`; `range` and `wheel_base` are the
-    /// robot's sensor range and wheel base (used by the reactive baseline).
-    pub fn command(&mut self, input: &NavInput, range: f64, wheel_base: f64) -> (f64, f64) {
-        match self {
-            Navigator::Fuzzy(f) => f.command(input),
-            Navigator::Reactive(r) => r.command(input, range, wheel_base),
-        }
     }
 }

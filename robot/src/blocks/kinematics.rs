@@ -5,7 +5,7 @@
 //! a faster left wheel turns the robot right, as on a real differential drive.
 //! Units: cm, s, rad.
 
-use crate::geometry::heading_vector;
+use crate::world::geometry::heading_vector;
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

@@ -6,7 +6,7 @@
 //! lies beyond the nearest hit so far, and clearance queries search rings of cells
 //! outwards. Both give exactly the brute-force answer.
 
-use crate::geometry::{ray_segment, Segment};
+use crate::world::geometry::{ray_segment, Segment};
 use nalgebra::{Point2, Vector2};
 
 /// Maps with more segments than this get a grid index in [`IndexKind::Auto`] mode.
@@ -270,7 +270,7 @@ impl Grid {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::heading_vector;
+    use crate::world::geometry::heading_vector;
 
     /// A deterministic pseudo-random generator for the tests (SplitMix64).
     fn rng(seed: &mut u64) -> f64 {

@@ -6,10 +6,10 @@
 //! these names can replace the bundled one.
 
 use super::reference::{reference_point, reference_velocity, Offset};
-use crate::kinematics::{wrap_angle, Pose};
+use crate::blocks::kinematics::{wrap_angle, Pose};
 
 /// The bundled formation rules (`rules/formation.fcl`).
-pub const FORMATION_FCL: &str = include_str!("../../../rules/formation.fcl");
+pub const FORMATION_FCL: &str = include_str!("../../../../rules/formation.fcl");
 
 /// Input variable names, in [`C1Input`] order.
 pub const INPUT_NAMES: [&str; 4] = ["distance", "angle", "heading", "ref_speed"];

@@ -37,7 +37,7 @@
 //! body's swept corridor as a live reading of it would be shown. Its weights are
 //! ramps, so the view is a continuous function of the pose.
 
-use crate::kinematics::Pose;
+use crate::blocks::kinematics::Pose;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the sensor memory.
@@ -249,7 +249,7 @@ impl MemoryParams {
     /// points that lie ahead of `pose` in the body's swept corridor: the front to
     /// the point's distance ahead, the point's side to its distance, as live
     /// readings of such a point do in
-    /// [`crate::sensors::SensorParams::controller_view`]. A point counts fully
+    /// [`crate::blocks::sensors::SensorParams::controller_view`]. A point counts fully
     /// within `radius` of the line of travel and not at all beyond `corridor`;
     /// in between, and for a point less than [`POINT_AHEAD_FADE`] ahead or in the
     /// last [`POINT_FADE`] cm of its hold, it is shown proportionally farther (up

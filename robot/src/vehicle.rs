@@ -6,15 +6,16 @@
 //! changes over time is in [`RobotState`] (serde-serializable), so one step is
 //! `robot.step(&mut state, …)` and saving or restoring a run is copying the state.
 
-use crate::controller::{FuzzyNavigator, Navigator, NAVIGATION_FCL};
-use crate::geometry::Disc;
-use crate::kinematics::{KinematicsParams, Pose, Rates};
-use crate::memory::{MemoryParams, MemoryState};
-use crate::obstacles::ObstacleMap;
-use crate::position::{position_direction, Bearing};
-use crate::reactive::{NavInput, ReactiveParams};
-use crate::reflex::ReflexParams;
-use crate::sensors::SensorParams;
+use crate::blocks::kinematics::{KinematicsParams, Pose, Rates};
+use crate::blocks::position::{position_direction, Bearing};
+use crate::blocks::sensors::SensorParams;
+use crate::control::fuzzy::{FuzzyNavigator, NAVIGATION_FCL};
+use crate::control::memory::{MemoryParams, MemoryState};
+use crate::control::navigator::Navigator;
+use crate::control::reactive::{NavInput, ReactiveParams};
+use crate::control::reflex::ReflexParams;
+use crate::world::geometry::Disc;
+use crate::world::obstacles::ObstacleMap;
 use serde::{Deserialize, Serialize};
 
 /// Which controller drives the wheels.
@@ -203,7 +204,7 @@ impl Robot {
             &state.memory,
             &state.pose,
             c.kinematics.radius,
-            c.kinematics.radius + crate::sensors::CORRIDOR_MARGIN,
+            c.kinematics.radius + crate::blocks::sensors::CORRIDOR_MARGIN,
             c.sensors.range,
             &mut view,
         );
@@ -226,7 +227,7 @@ impl Robot {
         (sig.v_left, sig.v_right)
     }
 
-    /// The safety reflex ([`crate::reflex`]) on the wheel command `command`, with
+    /// The safety reflex ([`crate::control::reflex`]) on the wheel command `command`, with
     /// the obstacle points the robot knows of: the hits of this step's live ray
     /// readings `raw` (obstacles and other robots) and the point memory of `state`.
     pub fn reflex(&self, state: &RobotState, raw: &[f64], command: (f64, f64)) -> (f64, f64) {

@@ -2,8 +2,8 @@
 //! robot's path solid blue, other robots' paths dashed red, start and target marked,
 //! equal-scale axes in cm with a grid.
 
-use crate::geometry::Segment;
-use crate::sim::Simulation;
+use crate::simulation::sim::Simulation;
+use crate::world::geometry::Segment;
 use std::fmt::Write;
 
 /// One robot's path.

@@ -1,6 +1,6 @@
 //! The parts of the simulation loop that concern formations.
 //!
-//! [`crate::sim::Simulation`] calls these hooks, so a scenario without followers
+//! [`crate::simulation::sim::Simulation`] calls these hooks, so a scenario without followers
 //! runs exactly as before:
 //!
 //! 1. [`broadcasts`] at the start of a step: every robot's packet (pose at the
@@ -23,21 +23,18 @@
 //! stopped, and the follower is within [`ARRIVAL_RADIUS`] of its true slot and has
 //! stopped too (both wheels below [`STOP_SPEED`]).
 
-use super::follower::{broadcast, Follower};
-use super::link::Broadcast;
-use super::reference::reference_point;
-use super::spec::root_of;
-use super::stats::{FollowerMetrics, FormationMetrics, SETTLE_S};
-use super::switching::Mode;
-use crate::scenario::Scenario;
-use crate::sim::{SimRobot, ARRIVAL_RADIUS};
+use super::fleet::{SimRobot, ARRIVAL_RADIUS};
+use super::scenario::Scenario;
+use crate::control::formation::follower::{broadcast, Follower, STOP_SPEED};
+use crate::control::formation::link::Broadcast;
+use crate::control::formation::reference::reference_point;
+use crate::control::formation::spec::root_of;
+use crate::control::formation::stats::{FollowerMetrics, FormationMetrics, SETTLE_S};
+use crate::control::formation::switching::Mode;
 
 /// Fraction of the ray range below which a leader's reading counts as avoiding
 /// (the followers' default C2 entry threshold uses the same fraction).
 pub const LEADER_AVOID_FRACTION: f64 = 0.9;
-
-/// Wheel speeds below this (cm/s) count as stopped.
-pub const STOP_SPEED: f64 = 0.5;
 
 /// Builds the followers of `scenario` into `robots` (same order).
 pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), String> {

@@ -6,9 +6,9 @@
 //! segment or disc on the ray, saturated at the range (30 cm by default), as the
 //! paper's MinMax and saturation blocks do.
 
-use crate::geometry::{heading_vector, ray_disc, Disc};
-use crate::kinematics::Pose;
-use crate::obstacles::ObstacleMap;
+use crate::blocks::kinematics::Pose;
+use crate::world::geometry::{heading_vector, ray_disc, Disc};
+use crate::world::obstacles::ObstacleMap;
 use serde::{Deserialize, Serialize};
 
 /// Lateral margin beyond the body radius, cm: a side ray's point closer than
@@ -117,7 +117,7 @@ impl SensorParams {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Segment;
+    use crate::world::geometry::Segment;
     use nalgebra::Point2;
 
     fn read(segs: Vec<Segment>, pose: Pose) -> Vec<f64> {

@@ -9,7 +9,7 @@
 //! the one-argument `atan` of eq. (4); with `atan2` and a wrap it is not needed, and
 //! taken literally it gives a correction off by π. See `docs/robot.md`.
 
-use crate::kinematics::{wrap_angle, Pose};
+use crate::blocks::kinematics::{wrap_angle, Pose};
 use serde::{Deserialize, Serialize};
 
 /// Outputs of the P&D block.

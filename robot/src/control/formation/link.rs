@@ -21,7 +21,7 @@
 //! ever received the follower has no reference (the estimate is `None`).
 //! [`DropPolicy::Hold`] is available for comparison.
 
-use super::rng::SplitMix64;
+use crate::rng::SplitMix64;
 use std::collections::VecDeque;
 
 /// What the followed robot broadcasts each step.

@@ -35,16 +35,16 @@
 //! A follower of a leader-follower formation is a `[[robots]]` entry with
 //! `follow = "leader"` and `offset = [50.0, 150.0]` (distance in cm, bearing in
 //! degrees from the followed robot's heading); its other keys are described in
-//! [`crate::formation::spec`].
+//! [`crate::control::formation::spec`].
 //!
 //! Unknown keys, wrong types and bad values are errors that name the key and its
 //! line: `fig15.toml:4:7: key `dt`: must be > 0, got -1`.
 
-use crate::geometry::Segment;
-use crate::kinematics::{Integrator, Pose};
-use crate::memory::MemoryParams;
-use crate::reactive::ReactiveParams;
-use crate::robot::{ControllerSpec, RobotConfig};
+use crate::blocks::kinematics::{Integrator, Pose};
+use crate::control::memory::MemoryParams;
+use crate::control::reactive::ReactiveParams;
+use crate::vehicle::{ControllerSpec, RobotConfig};
+use crate::world::geometry::Segment;
 use serde::Deserialize;
 use std::fmt;
 use std::ops::Range;
@@ -77,8 +77,8 @@ pub struct RobotSpec {
     pub start: Pose,
     /// Effective parameters: defaults, then `[params]`, then `[robots.params]`.
     pub config: RobotConfig,
-    /// The formation role of a follower (`follow = …`), see [`crate::formation::spec`].
-    pub follower: Option<crate::formation::FollowerSpec>,
+    /// The formation role of a follower (`follow = …`), see [`crate::control::formation::spec`].
+    pub follower: Option<crate::control::formation::FollowerSpec>,
 }
 
 /// A scenario error with the file, line, column and key it is about.
@@ -137,9 +137,9 @@ struct RawRobot {
     #[serde(default)]
     offset: Option<Spanned<[f64; 2]>>,
     #[serde(default)]
-    link: Option<Spanned<crate::formation::spec::RawLink>>,
+    link: Option<Spanned<crate::control::formation::spec::RawLink>>,
     #[serde(default)]
-    switching: Option<Spanned<crate::formation::spec::RawSwitching>>,
+    switching: Option<Spanned<crate::control::formation::spec::RawSwitching>>,
     #[serde(default)]
     formation_rules: Option<Spanned<String>>,
     #[serde(default)]
@@ -405,7 +405,7 @@ impl Source<'_> {
             if let Some(p) = &r.params {
                 self.apply(p, &mut config)?;
             }
-            let follow = crate::formation::spec::RawFollow {
+            let follow = crate::control::formation::spec::RawFollow {
                 follow: r.follow.as_ref(),
                 offset: r.offset.as_ref(),
                 link: r.link.as_ref(),
@@ -414,7 +414,7 @@ impl Source<'_> {
                 c2_target: r.c2_target.as_ref(),
             };
             let err = |span: Range<usize>, msg: String| self.error_at(span, msg);
-            let follower = crate::formation::spec::follower_spec(
+            let follower = crate::control::formation::spec::follower_spec(
                 follow,
                 config.sensors.range,
                 self.base,
@@ -427,7 +427,7 @@ impl Source<'_> {
                 follower,
             });
         }
-        let chains: Vec<crate::formation::spec::ChainEntry> = raw
+        let chains: Vec<crate::control::formation::spec::ChainEntry> = raw
             .robots
             .get_ref()
             .iter()
@@ -436,7 +436,9 @@ impl Source<'_> {
                 (r.name.get_ref().clone(), f)
             })
             .collect();
-        crate::formation::spec::check_chains(&chains, &|span, msg| self.error_at(span, msg))?;
+        crate::control::formation::spec::check_chains(&chains, &|span, msg| {
+            self.error_at(span, msg)
+        })?;
         Ok(Scenario {
             name,
             dt,
@@ -497,7 +499,7 @@ impl Source<'_> {
             Some(ControllerKind::Reactive) => {
                 c.controller = ControllerSpec::Reactive(ReactiveParams::default());
                 if p.memory.is_none() {
-                    c.memory = crate::robot::reactive_config().memory;
+                    c.memory = crate::vehicle::reactive_config().memory;
                 }
             }
             Some(ControllerKind::Fuzzy)

@@ -6,7 +6,7 @@
 //! applied during that step. With several robots a leading `robot` column names the
 //! robot of each row.
 
-use crate::sim::Simulation;
+use crate::simulation::sim::Simulation;
 use std::fmt::Write;
 
 /// Renders the recorded traces of `sim` (robots without a trace are skipped).

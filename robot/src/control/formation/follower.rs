@@ -14,7 +14,10 @@ use super::reference::Offset;
 use super::stats::FollowerStats;
 use super::switching::{Mode, Switch, SwitchConfig};
 use super::trail::Trail;
-use crate::kinematics::Pose;
+use crate::blocks::kinematics::Pose;
+
+/// Wheel speeds below this (cm/s) count as stopped.
+pub const STOP_SPEED: f64 = 0.5;
 
 /// With [`C2Target::Track`], a follower in C2 leaves the track for its slot once
 /// the situation has been calm (own rays clear, the followed robot not avoiding)
@@ -229,7 +232,7 @@ impl Follower {
             self.trail.record([e.pose[0], e.pose[1]]);
             // Keep the follower's place on the track current in C1 too.
             self.trail.locate([own.x, own.y]);
-            let moving = e.v.abs() > super::run::STOP_SPEED;
+            let moving = e.v.abs() > STOP_SPEED;
             let calm_s = TRACK_CALM_HOLDS * self.switch.config().hold_s;
             let calm = self.switch.calm_for_s() >= calm_s - 1e-9;
             if moving && self.mode() == Mode::Avoidance && !calm {

@@ -7,12 +7,12 @@
 //! [`ReflexParams::horizon`] seconds (the exact arc of [`KinematicsParams::step`]);
 //! if that brings the body closer than [`ReflexParams::margin`] to an obstacle point
 //! the robot knows of (a live ray hit, or a point of the point memory in
-//! [`crate::memory`]), and closer than it is now, the robot turns on the spot
+//! [`crate::control::memory`]), and closer than it is now, the robot turns on the spot
 //! instead: the same turn rate, no forward speed. A disc turning about its centre
 //! cannot touch anything it does not touch already. When the controller does not
 //! turn, the reflex turns away from the nearest such point at [`ReflexParams::spin`].
 
-use crate::kinematics::{KinematicsParams, Pose};
+use crate::blocks::kinematics::{KinematicsParams, Pose};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the safety reflex.
@@ -126,7 +126,7 @@ mod tests {
         wheel_base: 10.0,
         radius: 5.0,
         max_wheel_speed: 20.0,
-        integrator: crate::kinematics::Integrator::Exact,
+        integrator: crate::blocks::kinematics::Integrator::Exact,
     };
 
     #[test]
