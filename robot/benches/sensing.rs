@@ -5,7 +5,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use robot::blocks::kinematics::Pose;
-use robot::blocks::sensors::SensorParams;
+use robot::blocks::sensors::SensorSet;
 use robot::world::geometry::Segment;
 use robot::world::obstacles::{IndexKind, ObstacleMap};
 
@@ -32,7 +32,7 @@ fn field(n: usize, seed: u64) -> Vec<Segment> {
 }
 
 fn bench(c: &mut Criterion) {
-    let sensors = SensorParams::default();
+    let sensors = SensorSet::default();
     let mut group = c.benchmark_group("three_rays");
     for n in [6usize, 16, 32, 48, 64, 128, 1024, 8192] {
         let segs = field(n, n as u64);

@@ -42,6 +42,7 @@
 
 pub mod blocks;
 pub mod control;
+pub mod error;
 pub mod rng;
 pub mod simulation;
 pub mod vehicle;

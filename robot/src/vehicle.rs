@@ -8,12 +8,13 @@
 
 use crate::blocks::kinematics::{KinematicsParams, Pose, Rates};
 use crate::blocks::position::{position_direction, Bearing};
-use crate::blocks::sensors::SensorParams;
-use crate::control::fuzzy::{FuzzyNavigator, NAVIGATION_FCL};
+use crate::blocks::sensors::{SensorSet, CORRIDOR_MARGIN};
+use crate::control::fuzzy::{FuzzyNavigator, RulesError, NAVIGATION_FCL};
 use crate::control::memory::{MemoryParams, MemoryState};
 use crate::control::navigator::Navigator;
 use crate::control::reactive::{NavInput, ReactiveParams};
 use crate::control::reflex::ReflexParams;
+use crate::error::ParamError;
 use crate::world::geometry::Disc;
 use crate::world::obstacles::ObstacleMap;
 use serde::{Deserialize, Serialize};
@@ -47,8 +48,8 @@ impl Default for ControllerSpec {
 pub struct RobotConfig {
     /// Wheel base, body radius, speed limit, integrator.
     pub kinematics: KinematicsParams,
-    /// Ray angles and range.
-    pub sensors: SensorParams,
+    /// The distance sensors (rays with their angles and ranges).
+    pub sensors: SensorSet,
     /// The sensor memory in front of the controller.
     pub memory: MemoryParams,
     /// The controller.
@@ -88,6 +89,17 @@ pub struct Signals {
     pub rates: Rates,
 }
 
+/// Why a robot could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RobotError {
+    /// A bad kinematics, sensor, memory or reflex parameter.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// The controller's rules did not load.
+    #[error(transparent)]
+    Rules(#[from] RulesError),
+}
+
 /// A robot: parameters plus its compiled controller.
 #[derive(Debug)]
 pub struct Robot {
@@ -100,7 +112,7 @@ pub struct Robot {
 impl Robot {
     /// Builds a robot, compiling its controller. Errors name the bad parameter or
     /// carry the FCL diagnostics.
-    pub fn new(config: RobotConfig) -> Result<Robot, String> {
+    pub fn new(config: RobotConfig) -> Result<Robot, RobotError> {
         validate(&config)?;
         let navigator = match &config.controller {
             ControllerSpec::Fuzzy { rules, origin } => {
@@ -122,7 +134,7 @@ impl Robot {
 
     /// A robot driven by an already built `navigator` (the controller named in
     /// `config` is not compiled; the other parameters are checked).
-    pub fn with_navigator(config: RobotConfig, navigator: Navigator) -> Result<Robot, String> {
+    pub fn with_navigator(config: RobotConfig, navigator: Navigator) -> Result<Robot, RobotError> {
         validate(&config)?;
         Ok(Robot::assemble(config, navigator))
     }
@@ -136,7 +148,7 @@ impl Robot {
     pub fn initial_state(&self, start: Pose) -> RobotState {
         RobotState {
             pose: start,
-            memory: MemoryState::new(self.config.sensors.count(), self.config.sensors.range),
+            memory: MemoryState::for_sensors(&self.config.sensors),
             travel: 0.0,
         }
     }
@@ -173,8 +185,7 @@ impl Robot {
         c.sensors.measure(map, discs, &state.pose, &mut sig.raw);
         c.memory.step(
             &mut state.memory,
-            &c.sensors.angles_deg,
-            c.sensors.range,
+            &c.sensors,
             &sig.raw,
             state.travel,
             &mut sig.memory,
@@ -185,17 +196,16 @@ impl Robot {
             self.seen.copy_from_slice(&sig.raw);
         } else {
             c.sensors.measure(map, &[], &state.pose, &mut self.seen);
-            for (s, r) in self.seen.iter_mut().zip(&sig.raw) {
+            for ((s, r), ray) in self.seen.iter_mut().zip(&sig.raw).zip(c.sensors.rays()) {
                 if *s > *r + 1e-9 {
-                    *s = c.sensors.range;
+                    *s = ray.range;
                 }
             }
         }
         c.memory.remember_points(
             &mut state.memory,
             &state.pose,
-            &c.sensors.angles_deg,
-            c.sensors.range,
+            &c.sensors,
             &self.seen,
             state.travel,
         );
@@ -204,8 +214,8 @@ impl Robot {
             &state.memory,
             &state.pose,
             c.kinematics.radius,
-            c.kinematics.radius + crate::blocks::sensors::CORRIDOR_MARGIN,
-            c.sensors.range,
+            c.kinematics.radius + CORRIDOR_MARGIN,
+            c.sensors.reach(),
             &mut view,
         );
         let [left, front, right] = view;
@@ -219,7 +229,7 @@ impl Robot {
         };
         let command = self
             .navigator
-            .command(&sig.nav, c.sensors.range, c.kinematics.wheel_base);
+            .command(&sig.nav, c.sensors.reach(), c.kinematics.wheel_base);
         let (vl, vr) = self.reflex(state, &sig.raw, command);
         sig.v_left = c.kinematics.clamp_speed(vl);
         sig.v_right = c.kinematics.clamp_speed(vr);
@@ -235,10 +245,10 @@ impl Robot {
         let pose = &state.pose;
         let live = raw
             .iter()
-            .zip(&c.sensors.angles_deg)
-            .filter(|(d, _)| **d < c.sensors.range)
-            .map(|(d, a)| {
-                let (sin, cos) = (pose.theta + a.to_radians()).sin_cos();
+            .zip(c.sensors.rays())
+            .filter(|(d, ray)| **d < ray.range)
+            .map(|(d, ray)| {
+                let (sin, cos) = (pose.theta + ray.angle_deg.to_radians()).sin_cos();
                 [pose.x + d * sin, pose.y + d * cos]
             });
         let remembered = state.memory.points.iter().map(|p| [p[0], p[1]]);
@@ -271,18 +281,23 @@ impl Robot {
 }
 
 /// Checks the kinematics, sensor and memory parameters.
-pub fn validate(config: &RobotConfig) -> Result<(), String> {
+pub fn validate(config: &RobotConfig) -> Result<(), ParamError> {
     let k = &config.kinematics;
     if !(k.wheel_base.is_finite() && k.wheel_base > 0.0) {
-        return Err(format!("wheel_base must be > 0 cm, got {}", k.wheel_base));
+        return Err(ParamError::out_of_range(
+            "wheel_base",
+            "> 0 cm",
+            k.wheel_base,
+        ));
     }
     if !(k.radius.is_finite() && k.radius >= 0.0) {
-        return Err(format!("radius must be >= 0 cm, got {}", k.radius));
+        return Err(ParamError::out_of_range("radius", ">= 0 cm", k.radius));
     }
     if k.max_wheel_speed.is_nan() || k.max_wheel_speed <= 0.0 {
-        return Err(format!(
-            "max_wheel_speed must be > 0 cm/s, got {}",
-            k.max_wheel_speed
+        return Err(ParamError::out_of_range(
+            "max_wheel_speed",
+            "> 0 cm/s",
+            k.max_wheel_speed,
         ));
     }
     config.sensors.validate()?;

@@ -122,7 +122,7 @@ fn job(args: &Args, out: &Path) -> Result<bool, String> {
 
 fn simulate(path: &Path) -> Result<Outcome, String> {
     let scenario = Scenario::load(path).map_err(|e| e.to_string())?;
-    let mut sim = Simulation::new(&scenario, true)?;
+    let mut sim = Simulation::new(&scenario, true).map_err(|e| e.to_string())?;
     let metrics = sim.run();
     let svg = Figure::from_simulation(&sim).render();
     Ok(Outcome { metrics, svg })

@@ -39,7 +39,7 @@ pub fn run(args: Args) -> ExitCode {
 fn simulate(args: &Args) -> Result<(), String> {
     let scenario = Scenario::load(&args.file).map_err(|e| e.to_string())?;
     let record = args.svg.is_some() || args.csv.is_some();
-    let mut sim = Simulation::new(&scenario, record)?;
+    let mut sim = Simulation::new(&scenario, record).map_err(|e| e.to_string())?;
     let metrics = sim.run();
     if let Some(path) = &args.svg {
         let svg = robot::simulation::output::svg::Figure::from_simulation(&sim).render();

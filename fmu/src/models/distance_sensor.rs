@@ -7,7 +7,7 @@ use crate::model::{Log, Model, ModelError};
 use crate::registry::ModelKind;
 use crate::values::Values;
 use robot::blocks::kinematics::{KinematicsParams, Pose};
-use robot::blocks::sensors::SensorParams;
+use robot::blocks::sensors::SensorSet;
 use robot::control::memory::{MemoryParams, MemoryState};
 use robot::vehicle::wheel_travel;
 use robot::world::obstacles::ObstacleMap;
@@ -69,7 +69,7 @@ pub fn info() -> ModelInfo {
     use vr::*;
     let pose = [X, Y, THETA];
     let fig16 = super::defaults::fig16();
-    let range = SensorParams::default().range;
+    let range = SensorSet::default().reach();
     let mut variables = vec![
         Variable::parameter(
             OBSTACLES,
@@ -147,7 +147,7 @@ pub fn memory_params(
         release: v.real(release),
         ..MemoryParams::default()
     };
-    p.validate().map_err(ModelError::Error)?;
+    p.validate().map_err(|e| ModelError::Error(e.to_string()))?;
     Ok(p)
 }
 
@@ -162,7 +162,7 @@ struct SensorState {
 #[derive(Debug, Default)]
 pub struct DistanceSensor {
     map: Option<ObstacleMap>,
-    sensors: SensorParams,
+    sensors: SensorSet,
     memory: MemoryParams,
     state: SensorState,
 }
@@ -177,8 +177,7 @@ impl DistanceSensor {
         if update_memory {
             self.memory.step(
                 &mut self.state.memory,
-                &self.sensors.angles_deg,
-                self.sensors.range,
+                &self.sensors,
                 &raw,
                 self.state.travel,
                 &mut mem,
@@ -186,8 +185,7 @@ impl DistanceSensor {
             self.memory.remember_points(
                 &mut self.state.memory,
                 &pose,
-                &self.sensors.angles_deg,
-                self.sensors.range,
+                &self.sensors,
                 &raw,
                 self.state.travel,
             );
@@ -208,7 +206,7 @@ impl DistanceSensor {
             &pose,
             radius,
             radius + robot::blocks::sensors::CORRIDOR_MARGIN,
-            self.sensors.range,
+            self.sensors.reach(),
             &mut view,
         );
         for (i, out) in [vr::M_LEFT, vr::M_FRONT, vr::M_RIGHT]
@@ -223,14 +221,13 @@ impl DistanceSensor {
 impl Model for DistanceSensor {
     fn initialize(&mut self, v: &mut Values, _log: &mut Log) -> Result<(), ModelError> {
         let segs = obstacles::parse(v.string(vr::OBSTACLES)).map_err(ModelError::Error)?;
-        let sensors = SensorParams {
-            range: v.real(vr::SENSOR_RANGE),
-            ..SensorParams::default()
-        };
-        sensors.validate().map_err(ModelError::Error)?;
+        let sensors = SensorSet::paper(v.real(vr::SENSOR_RANGE));
+        sensors
+            .validate()
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         self.memory = memory_params(v, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)?;
         self.state = SensorState {
-            memory: MemoryState::new(sensors.count(), sensors.range),
+            memory: MemoryState::for_sensors(&sensors),
             travel: 0.0,
         };
         self.sensors = sensors;
@@ -273,11 +270,8 @@ impl Model for DistanceSensor {
         // Values that never passed initialization leave the sensor unbuilt.
         let built = (|| -> Result<_, String> {
             let segs = obstacles::parse(values.string(vr::OBSTACLES))?;
-            let sensors = SensorParams {
-                range: values.real(vr::SENSOR_RANGE),
-                ..SensorParams::default()
-            };
-            sensors.validate()?;
+            let sensors = SensorSet::paper(values.real(vr::SENSOR_RANGE));
+            sensors.validate().map_err(|e| e.to_string())?;
             let memory = memory_params(values, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)
                 .map_err(|e| e.message().to_string())?;
             Ok((ObstacleMap::new(segs), sensors, memory))

@@ -237,7 +237,7 @@ impl FormationModel {
                 };
             }
         }
-        Simulation::new(&scenario, false).map_err(ModelError::Error)
+        Simulation::new(&scenario, false).map_err(|e| ModelError::Error(e.to_string()))
     }
 
     fn write(&self, v: &mut Values) {

@@ -17,7 +17,7 @@ use crate::registry::ModelKind;
 use crate::values::Values;
 use robot::blocks::kinematics::{KinematicsParams, Pose};
 use robot::blocks::position::position_direction;
-use robot::blocks::sensors::SensorParams;
+use robot::blocks::sensors::SensorSet;
 use robot::control::fuzzy::NAVIGATION_FCL;
 use robot::control::reflex::ReflexParams;
 use robot::simulation::fleet::RobotStats;
@@ -105,7 +105,7 @@ fn robot_parameters(fig16: &Scenario) -> Vec<Variable> {
     use vr::*;
     let start = fig16.robots.first().map(|r| r.start).unwrap_or_default();
     let k = KinematicsParams::default();
-    let s = SensorParams::default();
+    let s = SensorSet::default();
     let mut v = vec![
         Variable::parameter(X0, "x0", Value::Real(start.x))
             .unit("cm")
@@ -128,7 +128,7 @@ fn robot_parameters(fig16: &Scenario) -> Vec<Variable> {
         Variable::parameter(RADIUS, "radius", Value::Real(k.radius))
             .unit("cm")
             .doc("Body radius (collisions)"),
-        Variable::parameter(SENSOR_RANGE, "sensor_range", Value::Real(s.range))
+        Variable::parameter(SENSOR_RANGE, "sensor_range", Value::Real(s.reach()))
             .unit("cm")
             .doc("Ray range"),
         Variable::parameter(
@@ -405,10 +405,7 @@ impl RobotModel {
                 max_wheel_speed: v.real(MAX_WHEEL_SPEED),
                 ..KinematicsParams::default()
             },
-            sensors: SensorParams {
-                range: v.real(SENSOR_RANGE),
-                ..SensorParams::default()
-            },
+            sensors: SensorSet::paper(v.real(SENSOR_RANGE)),
             memory: memory_params(v, SIDE_HOLD, FRONT_HOLD, RELEASE)?,
             controller: ControllerSpec::Fuzzy { rules, origin },
             reflex: ReflexParams::default(),
@@ -481,7 +478,8 @@ pub fn resting_signals(sim: &mut Simulation) {
 impl Model for RobotModel {
     fn initialize(&mut self, v: &mut Values, _log: &mut Log) -> Result<(), ModelError> {
         let scenario = self.scenario(v)?;
-        let mut sim = Simulation::new(&scenario, false).map_err(ModelError::Error)?;
+        let mut sim =
+            Simulation::new(&scenario, false).map_err(|e| ModelError::Error(e.to_string()))?;
         resting_signals(&mut sim);
         self.sim = Some(sim);
         self.write(v);
@@ -528,7 +526,7 @@ impl Model for RobotModel {
         }
         let snap: SimSnap = serde_json::from_value(state).map_err(|e| e.to_string())?;
         let scenario = self.scenario(values).map_err(|e| e.message().to_string())?;
-        let mut sim = Simulation::new(&scenario, false)?;
+        let mut sim = Simulation::new(&scenario, false).map_err(|e| e.to_string())?;
         load_sim(&mut sim, snap)?;
         self.sim = Some(sim);
         Ok(())

@@ -7,64 +7,124 @@
 //! paper's MinMax and saturation blocks do.
 
 use crate::blocks::kinematics::Pose;
+use crate::error::ParamError;
 use crate::world::geometry::{heading_vector, ray_disc, Disc};
 use crate::world::obstacles::ObstacleMap;
 use serde::{Deserialize, Serialize};
 
 /// Lateral margin beyond the body radius, cm: a side ray's point closer than
 /// `radius + CORRIDOR_MARGIN` to the line of travel lies in the body's swept
-/// corridor, so [`SensorParams::controller_view`] reports it as ahead.
+/// corridor, so [`SensorSet::controller_view`] reports it as ahead.
 pub const CORRIDOR_MARGIN: f64 = 3.0;
 
-/// Parameters of the distance sensors.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SensorParams {
-    /// Ray angles relative to the heading, degrees (negative = left).
-    pub angles_deg: Vec<f64>,
+/// The paper's ray angles, degrees: left, front, right.
+pub const PAPER_ANGLES_DEG: [f64; 3] = [-30.0, 0.0, 30.0];
+
+/// The paper's ray range, cm.
+pub const PAPER_RANGE: f64 = 30.0;
+
+/// One distance sensor: a ray from the robot's centre.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ray {
+    /// Angle relative to the heading, degrees (negative = left).
+    pub angle_deg: f64,
     /// Range in cm; a ray that hits nothing closer reads exactly this.
     pub range: f64,
 }
 
-impl Default for SensorParams {
+/// The robot's distance sensors: N rays, each with its angle and range. Readings
+/// are slices with one entry per ray, in this order. The default is the paper's
+/// set ([`PAPER_ANGLES_DEG`] at [`PAPER_RANGE`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct SensorSet {
+    rays: Vec<Ray>,
+}
+
+impl Default for SensorSet {
     fn default() -> Self {
-        SensorParams {
-            angles_deg: vec![-30.0, 0.0, 30.0],
-            range: 30.0,
-        }
+        SensorSet::paper(PAPER_RANGE)
     }
 }
 
-impl SensorParams {
-    /// Checks that the range is positive and finite and the angles are finite.
-    pub fn validate(&self) -> Result<(), String> {
-        if !(self.range.is_finite() && self.range > 0.0) {
-            return Err(format!(
-                "sensor range must be positive and finite, got {}",
-                self.range
+impl SensorSet {
+    /// A set of `rays` (check it with [`Self::validate`]).
+    pub fn new(rays: Vec<Ray>) -> SensorSet {
+        SensorSet { rays }
+    }
+
+    /// Rays at `angles_deg`, all of range `range` cm.
+    pub fn uniform(angles_deg: &[f64], range: f64) -> SensorSet {
+        let rays = angles_deg
+            .iter()
+            .map(|&angle_deg| Ray { angle_deg, range })
+            .collect();
+        SensorSet { rays }
+    }
+
+    /// The paper's three rays with range `range` cm.
+    pub fn paper(range: f64) -> SensorSet {
+        SensorSet::uniform(&PAPER_ANGLES_DEG, range)
+    }
+
+    /// The rays.
+    pub fn rays(&self) -> &[Ray] {
+        &self.rays
+    }
+
+    /// The longest range, cm (0 without rays): what a side without rays reads in
+    /// [`Self::group`], and the scale of the controllers' distances.
+    pub fn reach(&self) -> f64 {
+        self.rays.iter().map(|r| r.range).fold(0.0, f64::max)
+    }
+
+    /// Gives every ray range `range` cm.
+    pub fn set_range(&mut self, range: f64) {
+        for r in &mut self.rays {
+            r.range = range;
+        }
+    }
+
+    /// Replaces the rays by rays at `angles_deg` with this set's [`Self::reach`].
+    pub fn set_angles(&mut self, angles_deg: &[f64]) {
+        *self = SensorSet::uniform(angles_deg, self.reach());
+    }
+
+    /// Checks that there are rays, with finite angles and positive finite ranges.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        if self.rays.is_empty() {
+            return Err(ParamError::NoRays);
+        }
+        if let Some(r) = self
+            .rays
+            .iter()
+            .find(|r| !(r.range.is_finite() && r.range > 0.0))
+        {
+            return Err(ParamError::out_of_range(
+                "sensor range",
+                "positive and finite",
+                r.range,
             ));
         }
-        if self.angles_deg.is_empty() {
-            return Err("at least one sensor angle is needed".into());
-        }
-        if let Some(a) = self.angles_deg.iter().find(|a| !a.is_finite()) {
-            return Err(format!("sensor angle {a} is not finite"));
+        if let Some(r) = self.rays.iter().find(|r| !r.angle_deg.is_finite()) {
+            return Err(ParamError::NonFiniteAngle(r.angle_deg));
         }
         Ok(())
     }
 
     /// Number of rays.
     pub fn count(&self) -> usize {
-        self.angles_deg.len()
+        self.rays.len()
     }
 
     /// Measures every ray at `pose`, against `map` and the `discs` (other robots),
     /// writing one reading per ray into `out` (which must have [`Self::count`] entries).
     pub fn measure(&self, map: &ObstacleMap, discs: &[Disc], pose: &Pose, out: &mut [f64]) {
         let origin = pose.position();
-        for (reading, angle) in out.iter_mut().zip(&self.angles_deg) {
-            let dir = heading_vector(pose.theta + angle.to_radians());
-            let mut d = map.cast(origin, dir, self.range);
+        for (reading, ray) in out.iter_mut().zip(&self.rays) {
+            let dir = heading_vector(pose.theta + ray.angle_deg.to_radians());
+            let mut d = map.cast(origin, dir, ray.range);
             for disc in discs {
                 if let Some(t) = ray_disc(origin, dir, disc) {
                     d = d.min(t);
@@ -76,10 +136,11 @@ impl SensorParams {
 
     /// Groups per-ray readings into the controller's (left, front, right): the
     /// minimum over rays with negative, zero and positive angle; a group without rays
-    /// reads the range. For the default three rays this is just (e1, e2, e3).
+    /// reads the [`Self::reach`]. For the default three rays this is just (e1, e2, e3):
+    /// the paper's readings, which the controllers take.
     pub fn group(&self, readings: &[f64]) -> [f64; 3] {
-        let mut g = [self.range; 3];
-        for (r, a) in readings.iter().zip(&self.angles_deg) {
+        let mut g = [self.reach(); 3];
+        for (r, a) in readings.iter().zip(self.rays.iter().map(|r| &r.angle_deg)) {
             let k = if *a < -1e-9 {
                 0
             } else if *a > 1e-9 {
@@ -93,7 +154,7 @@ impl SensorParams {
     }
 }
 
-impl SensorParams {
+impl SensorSet {
     /// The controller's (left, front, right) from per-ray readings (after the sensor
     /// memory) for a body of `radius` cm: [`Self::group`], except that a ray at angle
     /// `a` (|a| < 90°) reading `m` with `m·|sin a| < radius + CORRIDOR_MARGIN` sees a
@@ -104,7 +165,7 @@ impl SensorParams {
     pub fn controller_view(&self, readings: &[f64], radius: f64) -> [f64; 3] {
         let mut g = self.group(readings);
         let corridor = radius + CORRIDOR_MARGIN;
-        for (m, a) in readings.iter().zip(&self.angles_deg) {
+        for (m, a) in readings.iter().zip(self.rays.iter().map(|r| r.angle_deg)) {
             let (sin, cos) = a.to_radians().sin_cos();
             if cos > 1e-9 && m * sin.abs() < corridor {
                 g[1] = g[1].min(m * cos);
@@ -121,7 +182,7 @@ mod tests {
     use nalgebra::Point2;
 
     fn read(segs: Vec<Segment>, pose: Pose) -> Vec<f64> {
-        let p = SensorParams::default();
+        let p = SensorSet::default();
         let map = ObstacleMap::new(segs);
         let mut out = vec![0.0; 3];
         p.measure(&map, &[], &pose, &mut out);
@@ -200,7 +261,7 @@ mod tests {
 
     #[test]
     fn discs_are_seen() {
-        let p = SensorParams::default();
+        let p = SensorSet::default();
         let mut out = vec![0.0; 3];
         let disc = Disc {
             center: Point2::new(0.0, 25.0),
@@ -212,7 +273,7 @@ mod tests {
 
     #[test]
     fn a_side_point_in_the_swept_corridor_counts_as_ahead() {
-        let p = SensorParams::default();
+        let p = SensorSet::default();
         // Left ray reads 14: the point is 7 cm to the side (< 5 + 3), 12.12 ahead.
         let v = p.controller_view(&[14.0, 30.0, 30.0], 5.0);
         assert_eq!(v[0], 14.0);
@@ -229,29 +290,23 @@ mod tests {
         // A nearer front reading wins.
         assert_eq!(p.controller_view(&[30.0, 6.0, 10.0], 5.0)[1], 6.0);
         // A ray at 90° never sees ahead.
-        let q = SensorParams {
-            angles_deg: vec![-90.0, 0.0],
-            range: 30.0,
-        };
+        let q = SensorSet::uniform(&[-90.0, 0.0], 30.0);
         assert_eq!(q.controller_view(&[2.0, 30.0], 5.0), [2.0, 30.0, 30.0]);
     }
 
     #[test]
     fn grouping() {
-        let p = SensorParams {
-            angles_deg: vec![-60.0, -20.0, 20.0, 60.0],
-            range: 30.0,
-        };
+        let p = SensorSet::uniform(&[-60.0, -20.0, 20.0, 60.0], 30.0);
         assert_eq!(p.group(&[10.0, 20.0, 25.0, 5.0]), [10.0, 30.0, 5.0]);
         assert_eq!(
-            SensorParams::default().group(&[1.0, 2.0, 3.0]),
+            SensorSet::default().group(&[1.0, 2.0, 3.0]),
             [1.0, 2.0, 3.0]
         );
-        assert!(SensorParams {
-            range: 0.0,
-            ..Default::default()
-        }
-        .validate()
-        .is_err());
+        assert!(SensorSet::paper(0.0).validate().is_err());
+        assert_eq!(
+            SensorSet::new(vec![]).validate(),
+            Err(ParamError::NoRays),
+            "a set needs rays"
+        );
     }
 }

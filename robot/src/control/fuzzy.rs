@@ -14,6 +14,41 @@ pub const INPUT_NAMES: [&str; 5] = ["left", "front", "right", "delta_d", "delta_
 /// Output variable names: left and right wheel speed.
 pub const OUTPUT_NAMES: [&str; 2] = ["v_left", "v_right"];
 
+/// Why a rule file cannot drive a controller.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RulesError {
+    /// The FCL text did not load: the rendered diagnostics.
+    #[error("{0}")]
+    Fcl(String),
+    /// The rules lack a variable the controller reads or writes.
+    #[error("{context}the {rules} have no {kind} variable `{name}` (need {need:?})")]
+    MissingVariable {
+        /// A prefix naming the rule file (`formation.fcl: `), or empty.
+        context: String,
+        /// Which rules (`rules`, `formation rules`).
+        rules: &'static str,
+        /// `input` or `output`.
+        kind: &'static str,
+        /// The missing variable.
+        name: &'static str,
+        /// Every variable of that kind the controller needs.
+        need: &'static [&'static str],
+    },
+}
+
+impl RulesError {
+    /// A navigation rule file without the `kind` variable `name`.
+    fn missing(kind: &'static str, name: &'static str, need: &'static [&'static str]) -> Self {
+        RulesError::MissingVariable {
+            context: String::new(),
+            rules: "rules",
+            kind,
+            name,
+            need,
+        }
+    }
+}
+
 /// A fuzzy inference engine evaluated by index (implemented by `fuzzy_dsl::Engine`).
 pub trait Inference: Send {
     /// Number of input variables.
@@ -65,25 +100,26 @@ impl FuzzyNavigator {
     /// Compiles FCL source (its first function block) into a navigator.
     ///
     /// Errors carry the rendered diagnostics of the FCL loader.
-    pub fn from_fcl(src: &str, file_name: &str) -> Result<FuzzyNavigator, String> {
-        let engine = fuzzy_dsl::Engine::from_fcl(src)
-            .map_err(|diags| fuzzy_dsl::diag::render_all(&diags, src, file_name))?;
+    pub fn from_fcl(src: &str, file_name: &str) -> Result<FuzzyNavigator, RulesError> {
+        let engine = fuzzy_dsl::Engine::from_fcl(src).map_err(|diags| {
+            RulesError::Fcl(fuzzy_dsl::diag::render_all(&diags, src, file_name))
+        })?;
         FuzzyNavigator::with_engine(Box::new(engine))
     }
 
     /// Wraps an engine, checking that it has the navigation variables.
-    pub fn with_engine(engine: Box<dyn Inference>) -> Result<FuzzyNavigator, String> {
+    pub fn with_engine(engine: Box<dyn Inference>) -> Result<FuzzyNavigator, RulesError> {
         let mut input_pos = [0; 5];
         for (slot, name) in input_pos.iter_mut().zip(INPUT_NAMES) {
-            *slot = engine.input_position(name).ok_or_else(|| {
-                format!("the rules have no input variable `{name}` (need {INPUT_NAMES:?})")
-            })?;
+            *slot = engine
+                .input_position(name)
+                .ok_or_else(|| RulesError::missing("input", name, &INPUT_NAMES))?;
         }
         let mut output_pos = [0; 2];
         for (slot, name) in output_pos.iter_mut().zip(OUTPUT_NAMES) {
-            *slot = engine.output_position(name).ok_or_else(|| {
-                format!("the rules have no output variable `{name}` (need {OUTPUT_NAMES:?})")
-            })?;
+            *slot = engine
+                .output_position(name)
+                .ok_or_else(|| RulesError::missing("output", name, &OUTPUT_NAMES))?;
         }
         let inputs = vec![0.0; engine.input_count()];
         let outputs = vec![0.0; engine.output_count()];

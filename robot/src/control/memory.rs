@@ -38,6 +38,8 @@
 //! ramps, so the view is a continuous function of the pose.
 
 use crate::blocks::kinematics::Pose;
+use crate::blocks::sensors::SensorSet;
+use crate::error::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the sensor memory.
@@ -81,7 +83,7 @@ impl MemoryParams {
     };
 
     /// Checks that the parameters are non-negative and not NaN.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
         for (name, v) in [
             ("side_hold", self.side_hold),
             ("front_hold", self.front_hold),
@@ -89,11 +91,11 @@ impl MemoryParams {
             ("point_hold", self.point_hold),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("{name} must be finite and >= 0, got {v}"));
+                return Err(ParamError::out_of_range(name, "finite and >= 0", v));
             }
         }
         if self.release.is_nan() || self.release <= 0.0 {
-            return Err(format!("release must be > 0, got {}", self.release));
+            return Err(ParamError::out_of_range("release", "> 0", self.release));
         }
         Ok(())
     }
@@ -124,6 +126,14 @@ impl MemoryState {
             odometer: 0.0,
         }
     }
+
+    /// The empty memory for the rays of `sensors`: nothing remembered.
+    pub fn for_sensors(sensors: &SensorSet) -> Self {
+        MemoryState {
+            held: sensors.rays().iter().map(|r| r.range).collect(),
+            ..MemoryState::new(sensors.count(), 0.0)
+        }
+    }
 }
 
 impl MemoryParams {
@@ -135,14 +145,13 @@ impl MemoryParams {
         }
     }
 
-    /// One step: `raw` live readings of rays with range `range`, `angles_deg` the rays'
-    /// angles, `travel` the wheel travel (cm) since the previous step. Updates `state`
-    /// and writes the processed readings to `out`. All slices have one entry per ray.
+    /// One step: `raw` live readings of the rays of `sensors`, `travel` the wheel
+    /// travel (cm) since the previous step. Updates `state` and writes the processed
+    /// readings to `out`. All slices have one entry per ray.
     pub fn step(
         &self,
         state: &mut MemoryState,
-        angles_deg: &[f64],
-        range: f64,
+        sensors: &SensorSet,
         raw: &[f64],
         travel: f64,
         out: &mut [f64],
@@ -152,14 +161,14 @@ impl MemoryParams {
         } else {
             0.0
         };
-        for i in 0..out.len() {
-            if raw[i] < range {
+        for (i, ray) in sensors.rays().iter().enumerate().take(out.len()) {
+            if raw[i] < ray.range {
                 state.held[i] = raw[i];
                 state.since[i] = 0.0;
                 out[i] = raw[i];
                 continue;
             }
-            let hold = self.hold_for(angles_deg[i]);
+            let hold = self.hold_for(ray.angle_deg);
             state.since[i] += travel;
             let relaxed = if state.since[i] <= hold {
                 state.held[i]
@@ -199,15 +208,14 @@ impl MemoryParams {
     /// The point memory, one step: advances the odometer by `travel` (cm of wheel
     /// travel since the previous step) and forgets points older than `point_hold`
     /// cm of travel. Each time the odometer passes a multiple of [`POINT_SPACING`],
-    /// it remembers where each ray of `seen` (readings of rays at `angles_deg` from
-    /// `pose`; `range` = nothing seen) hit an obstacle, in the odometry frame. The
+    /// it remembers where each ray of `seen` (readings of the rays of `sensors` from
+    /// `pose`; a ray's range = nothing seen) hit an obstacle, in the odometry frame. The
     /// schedule depends on travel only, so the memory is the same at any step size.
     pub fn remember_points(
         &self,
         state: &mut MemoryState,
         pose: &Pose,
-        angles_deg: &[f64],
-        range: f64,
+        sensors: &SensorSet,
         seen: &[f64],
         travel: f64,
     ) {
@@ -230,11 +238,11 @@ impl MemoryParams {
         if !first && (odometer / POINT_SPACING).floor() <= (before / POINT_SPACING).floor() {
             return;
         }
-        for (d, a) in seen.iter().zip(angles_deg) {
-            if d.is_nan() || *d >= range {
+        for (d, ray) in seen.iter().zip(sensors.rays()) {
+            if d.is_nan() || *d >= ray.range {
                 continue;
             }
-            let (sin, cos) = (pose.theta + a.to_radians()).sin_cos();
+            let (sin, cos) = (pose.theta + ray.angle_deg.to_radians()).sin_cos();
             state
                 .points
                 .push([pose.x + d * sin, pose.y + d * cos, odometer]);
@@ -249,7 +257,7 @@ impl MemoryParams {
     /// points that lie ahead of `pose` in the body's swept corridor: the front to
     /// the point's distance ahead, the point's side to its distance, as live
     /// readings of such a point do in
-    /// [`crate::blocks::sensors::SensorParams::controller_view`]. A point counts fully
+    /// [`crate::blocks::sensors::SensorSet::controller_view`]. A point counts fully
     /// within `radius` of the line of travel and not at all beyond `corridor`;
     /// in between, and for a point less than [`POINT_AHEAD_FADE`] ahead or in the
     /// last [`POINT_FADE`] cm of its hold, it is shown proportionally farther (up
@@ -295,11 +303,9 @@ impl MemoryParams {
 mod tests {
     use super::*;
 
-    const ANGLES: [f64; 3] = [-30.0, 0.0, 30.0];
-
     fn run(p: &MemoryParams, st: &mut MemoryState, raw: [f64; 3], travel: f64) -> [f64; 3] {
         let mut out = [0.0; 3];
-        p.step(st, &ANGLES, 30.0, &raw, travel, &mut out);
+        p.step(st, &SensorSet::default(), &raw, travel, &mut out);
         out
     }
 
@@ -409,24 +415,42 @@ mod tests {
         let mut st = MemoryState::new(3, 30.0);
         let pose = Pose::default();
         // The first step records the hits (front ray 12 cm ahead: (0, 12)).
-        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0, 12.0, 30.0], 0.0);
+        p.remember_points(
+            &mut st,
+            &pose,
+            &SensorSet::default(),
+            &[30.0, 12.0, 30.0],
+            0.0,
+        );
         assert_eq!(st.points, vec![[0.0, 12.0, 0.0]]);
         // Less than POINT_SPACING of travel: nothing new.
-        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0, 11.9, 30.0], 0.1);
+        p.remember_points(
+            &mut st,
+            &pose,
+            &SensorSet::default(),
+            &[30.0, 11.9, 30.0],
+            0.1,
+        );
         assert_eq!(st.points.len(), 1);
         // Past a multiple of the spacing: the hits are recorded.
-        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[20.0, 11.8, 30.0], 0.3);
+        p.remember_points(
+            &mut st,
+            &pose,
+            &SensorSet::default(),
+            &[20.0, 11.8, 30.0],
+            0.3,
+        );
         assert_eq!(st.points.len(), 3);
         let left = st.points[1];
         assert!((left[0] + 10.0).abs() < 1e-9 && (left[1] - 20.0 * 0.75f64.sqrt()).abs() < 1e-9);
         // Older than point_hold (40 cm of travel): forgotten.
-        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0; 3], 39.7);
+        p.remember_points(&mut st, &pose, &SensorSet::default(), &[30.0; 3], 39.7);
         assert_eq!(st.points.len(), 2, "the first point is 40.1 cm old");
-        p.remember_points(&mut st, &pose, &ANGLES, 30.0, &[30.0; 3], 0.5);
+        p.remember_points(&mut st, &pose, &SensorSet::default(), &[30.0; 3], 0.5);
         assert!(st.points.is_empty());
         // Off: nothing is kept.
         let off = MemoryParams::NONE;
-        off.remember_points(&mut st, &pose, &ANGLES, 30.0, &[5.0; 3], 1.0);
+        off.remember_points(&mut st, &pose, &SensorSet::default(), &[5.0; 3], 1.0);
         assert!(st.points.is_empty());
     }
 

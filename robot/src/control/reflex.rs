@@ -13,6 +13,7 @@
 //! turn, the reflex turns away from the nearest such point at [`ReflexParams::spin`].
 
 use crate::blocks::kinematics::{KinematicsParams, Pose};
+use crate::error::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the safety reflex.
@@ -47,14 +48,18 @@ impl ReflexParams {
     };
 
     /// Checks that the parameters are finite and non-negative.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
         for (name, v) in [
             ("margin", self.margin),
             ("horizon", self.horizon),
             ("spin", self.spin),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("reflex {name} must be finite and >= 0, got {v}"));
+                return Err(ParamError::out_of_range(
+                    format!("reflex {name}"),
+                    "finite and >= 0",
+                    v,
+                ));
             }
         }
         Ok(())

@@ -25,6 +25,7 @@
 
 use super::fleet::{SimRobot, ARRIVAL_RADIUS};
 use super::scenario::Scenario;
+use super::SimError;
 use crate::control::formation::follower::{broadcast, Follower, STOP_SPEED};
 use crate::control::formation::link::Broadcast;
 use crate::control::formation::reference::reference_point;
@@ -37,7 +38,7 @@ use crate::control::formation::switching::Mode;
 pub const LEADER_AVOID_FRACTION: f64 = 0.9;
 
 /// Builds the followers of `scenario` into `robots` (same order).
-pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), String> {
+pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), SimError> {
     let followed: Vec<Option<usize>> = scenario
         .robots
         .iter()
@@ -49,16 +50,19 @@ pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), String
         .collect();
     for (i, spec) in scenario.robots.iter().enumerate() {
         let Some(f) = &spec.follower else { continue };
-        let j = followed[i].ok_or_else(|| {
-            format!(
-                "robot `{}`: follows unknown robot `{}`",
-                spec.name, f.follow
-            )
+        let j = followed[i].ok_or_else(|| SimError::UnknownLeader {
+            robot: spec.name.clone(),
+            follows: f.follow.clone(),
         })?;
         let root = root_of(&followed, i);
         let radius = scenario.robots[j].config.kinematics.radius;
-        let follower = Follower::new(f, j, root, spec.config.sensors.range, radius)
-            .map_err(|e| format!("robot `{}`: {e}", spec.name))?;
+        let follower =
+            Follower::new(f, j, root, spec.config.sensors.reach(), radius).map_err(|source| {
+                SimError::Follower {
+                    robot: spec.name.clone(),
+                    source,
+                }
+            })?;
         let lead = robots[j].state.pose;
         robots[i].target = reference_point(lead.x, lead.y, lead.theta, f.offset);
         robots[i].follower = Some(follower);
@@ -101,7 +105,8 @@ pub fn broadcasts(t: f64, steps: u64, robots: &[SimRobot], out: &mut Vec<Broadca
                     && r.signals
                         .memory
                         .iter()
-                        .any(|&m| m < LEADER_AVOID_FRACTION * c.sensors.range)
+                        .zip(c.sensors.rays())
+                        .any(|(&m, ray)| m < LEADER_AVOID_FRACTION * ray.range)
             }
         };
         broadcast(

@@ -416,7 +416,7 @@ impl Source<'_> {
             let err = |span: Range<usize>, msg: String| self.error_at(span, msg);
             let follower = crate::control::formation::spec::follower_spec(
                 follow,
-                config.sensors.range,
+                config.sensors.reach(),
                 self.base,
                 &err,
             )?;
@@ -469,10 +469,11 @@ impl Source<'_> {
             if a.is_empty() || a.iter().any(|x| !x.is_finite()) {
                 return Err(self.error_at(v.span(), "must be a non-empty list of finite angles"));
             }
-            c.sensors.angles_deg = a.clone();
+            c.sensors.set_angles(a);
         }
         if let Some(v) = &p.sensor_range {
-            c.sensors.range = check_f64(self, v, pos, "a finite number > 0")?;
+            c.sensors
+                .set_range(check_f64(self, v, pos, "a finite number > 0")?);
         }
         if let Some(m) = &p.memory {
             if let Some(v) = &m.side_hold {
@@ -631,7 +632,7 @@ start = [0.0, 0.0, 90.0]
         let s = Scenario::parse(&text, "s.toml", None).unwrap();
         let c = &s.robots[0].config;
         assert_eq!(c.kinematics.wheel_base, 12.0);
-        assert_eq!(c.sensors.range, 40.0);
+        assert!(c.sensors.rays().iter().all(|r| r.range == 40.0), "{c:?}");
         assert_eq!(c.memory.side_hold, 20.0);
         assert_eq!(c.memory.point_hold, 0.0);
         assert_eq!(c.kinematics.radius, 5.0);

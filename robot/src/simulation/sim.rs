@@ -20,8 +20,9 @@ use super::fleet::{trace_columns, RobotStats, SimRobot, Trace, ARRIVAL_RADIUS};
 use super::formation;
 use super::metrics::{Metrics, RobotMetrics};
 use super::scenario::{RobotSpec, Scenario};
+use super::SimError;
 use crate::control::formation::Broadcast;
-use crate::vehicle::Robot;
+use crate::vehicle::{Robot, RobotError};
 use crate::world::geometry::Disc;
 use crate::world::obstacles::ObstacleMap;
 
@@ -48,7 +49,7 @@ pub struct Simulation {
 
 impl Simulation {
     /// Builds a simulation of `scenario`; with `record`, every step is traced.
-    pub fn new(scenario: &Scenario, record: bool) -> Result<Simulation, String> {
+    pub fn new(scenario: &Scenario, record: bool) -> Result<Simulation, SimError> {
         Simulation::with_builder(scenario, record, |spec| Robot::new(spec.config.clone()))
     }
 
@@ -57,11 +58,14 @@ impl Simulation {
     pub fn with_builder(
         scenario: &Scenario,
         record: bool,
-        mut build: impl FnMut(&RobotSpec) -> Result<Robot, String>,
-    ) -> Result<Simulation, String> {
+        mut build: impl FnMut(&RobotSpec) -> Result<Robot, RobotError>,
+    ) -> Result<Simulation, SimError> {
         let mut robots = Vec::with_capacity(scenario.robots.len());
         for spec in &scenario.robots {
-            let robot = build(spec).map_err(|e| format!("robot `{}`: {e}", spec.name))?;
+            let robot = build(spec).map_err(|source| SimError::Robot {
+                robot: spec.name.clone(),
+                source,
+            })?;
             let state = robot.initial_state(spec.start);
             let trace = record.then(|| Trace {
                 columns: trace_columns(spec.config.sensors.count()),

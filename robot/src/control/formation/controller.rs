@@ -7,6 +7,7 @@
 
 use super::reference::{reference_point, reference_velocity, Offset};
 use crate::blocks::kinematics::{wrap_angle, Pose};
+use crate::control::fuzzy::RulesError;
 
 /// The bundled formation rules (`rules/formation.fcl`).
 pub const FORMATION_FCL: &str = include_str!("../../../../rules/formation.fcl");
@@ -93,20 +94,33 @@ pub struct FormationController {
 impl FormationController {
     /// Compiles FCL source (its first function block). Errors carry the rendered
     /// diagnostics, or name the missing variable.
-    pub fn from_fcl(src: &str, file_name: &str) -> Result<FormationController, String> {
-        let engine = fuzzy_dsl::Engine::from_fcl(src)
-            .map_err(|diags| fuzzy_dsl::diag::render_all(&diags, src, file_name))?;
+    pub fn from_fcl(src: &str, file_name: &str) -> Result<FormationController, RulesError> {
+        let engine = fuzzy_dsl::Engine::from_fcl(src).map_err(|diags| {
+            RulesError::Fcl(fuzzy_dsl::diag::render_all(&diags, src, file_name))
+        })?;
         let mut input_pos = [0; 4];
         for (slot, name) in input_pos.iter_mut().zip(INPUT_NAMES) {
-            *slot = engine.input_index(name).ok_or_else(|| {
-                format!("{file_name}: the formation rules have no input variable `{name}` (need {INPUT_NAMES:?})")
-            })?;
+            *slot = engine
+                .input_index(name)
+                .ok_or_else(|| RulesError::MissingVariable {
+                    context: format!("{file_name}: "),
+                    rules: "formation rules",
+                    kind: "input",
+                    name,
+                    need: &INPUT_NAMES,
+                })?;
         }
         let mut output_pos = [0; 2];
         for (slot, name) in output_pos.iter_mut().zip(OUTPUT_NAMES) {
-            *slot = engine.output_index(name).ok_or_else(|| {
-                format!("{file_name}: the formation rules have no output variable `{name}` (need {OUTPUT_NAMES:?})")
-            })?;
+            *slot = engine
+                .output_index(name)
+                .ok_or_else(|| RulesError::MissingVariable {
+                    context: format!("{file_name}: "),
+                    rules: "formation rules",
+                    kind: "output",
+                    name,
+                    need: &OUTPUT_NAMES,
+                })?;
         }
         let inputs = vec![0.0; engine.input_names().len()];
         let outputs = vec![0.0; engine.output_names().len()];
@@ -120,7 +134,7 @@ impl FormationController {
     }
 
     /// The bundled controller.
-    pub fn bundled() -> Result<FormationController, String> {
+    pub fn bundled() -> Result<FormationController, RulesError> {
         FormationController::from_fcl(FORMATION_FCL, "formation.fcl")
     }
 
@@ -246,7 +260,7 @@ mod tests {
     #[test]
     fn wrong_rules_are_clear_errors() {
         let err = FormationController::from_fcl("FUNCTION_BLOCK x", "bad.fcl").unwrap_err();
-        assert!(err.contains("bad.fcl"), "{err}");
+        assert!(err.to_string().contains("bad.fcl"), "{err}");
         let nav_like = "FUNCTION_BLOCK t
 VAR_INPUT distance : REAL; END_VAR
 VAR_OUTPUT v_left : REAL; END_VAR
@@ -255,6 +269,6 @@ DEFUZZIFY v_left TERM z := (0, 1) (10, 0); METHOD : COG; DEFAULT := 0; RANGE := 
 RULEBLOCK r AND : MIN; ACT : MIN; ACCU : MAX; RULE 1 : IF distance IS z THEN v_left IS z; END_RULEBLOCK
 END_FUNCTION_BLOCK";
         let err = FormationController::from_fcl(nav_like, "nav.fcl").unwrap_err();
-        assert!(err.contains("`angle`"), "{err}");
+        assert!(err.to_string().contains("`angle`"), "{err}");
     }
 }

@@ -15,6 +15,22 @@ use super::stats::FollowerStats;
 use super::switching::{Mode, Switch, SwitchConfig};
 use super::trail::Trail;
 use crate::blocks::kinematics::Pose;
+use crate::control::fuzzy::RulesError;
+use crate::error::ParamError;
+
+/// Why a follower could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FollowerError {
+    /// A bad link parameter.
+    #[error("link: {0}")]
+    Link(ParamError),
+    /// A bad switching threshold.
+    #[error("switching: {0}")]
+    Switching(ParamError),
+    /// The formation rules (C1) did not load.
+    #[error(transparent)]
+    Rules(#[from] RulesError),
+}
 
 /// Wheel speeds below this (cm/s) count as stopped.
 pub const STOP_SPEED: f64 = 0.5;
@@ -46,13 +62,15 @@ pub enum C2Target {
 
 impl C2Target {
     /// Parses `"slot"` or `"track"`.
-    pub fn parse(s: &str) -> Result<C2Target, String> {
+    pub fn parse(s: &str) -> Result<C2Target, ParamError> {
         match s {
             "slot" => Ok(C2Target::Slot),
             "track" => Ok(C2Target::Track),
-            other => Err(format!(
-                "unknown C2 target \"{other}\" (expected \"slot\" or \"track\")"
-            )),
+            other => Err(ParamError::UnknownWord {
+                what: "C2 target",
+                got: other.to_string(),
+                expected: "\"slot\" or \"track\"",
+            }),
         }
     }
 }
@@ -122,14 +140,12 @@ impl Follower {
         root: usize,
         sensor_range: f64,
         followed_radius_cm: f64,
-    ) -> Result<Follower, String> {
-        spec.link.validate().map_err(|e| format!("link: {e}"))?;
+    ) -> Result<Follower, FollowerError> {
+        spec.link.validate().map_err(FollowerError::Link)?;
         let switching = spec
             .switching
             .unwrap_or_else(|| SwitchConfig::for_range(sensor_range));
-        switching
-            .validate()
-            .map_err(|e| format!("switching: {e}"))?;
+        switching.validate().map_err(FollowerError::Switching)?;
         let c1 = FormationController::from_fcl(&spec.rules, &spec.origin)?;
         Ok(Follower {
             followed,

@@ -21,6 +21,7 @@
 //! ever received the follower has no reference (the estimate is `None`).
 //! [`DropPolicy::Hold`] is available for comparison.
 
+use crate::error::ParamError;
 use crate::rng::SplitMix64;
 use std::collections::VecDeque;
 
@@ -78,13 +79,15 @@ pub enum DropPolicy {
 
 impl DropPolicy {
     /// Parses `"extrapolate"` or `"hold"`.
-    pub fn parse(s: &str) -> Result<DropPolicy, String> {
+    pub fn parse(s: &str) -> Result<DropPolicy, ParamError> {
         match s {
             "extrapolate" => Ok(DropPolicy::Extrapolate),
             "hold" => Ok(DropPolicy::Hold),
-            other => Err(format!(
-                "unknown drop policy \"{other}\" (expected \"extrapolate\" or \"hold\")"
-            )),
+            other => Err(ParamError::UnknownWord {
+                what: "drop policy",
+                got: other.to_string(),
+                expected: "\"extrapolate\" or \"hold\"",
+            }),
         }
     }
 }
@@ -115,23 +118,26 @@ impl LinkConfig {
     };
 
     /// Checks the ranges of the parameters.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
         if !(self.latency_s.is_finite() && self.latency_s >= 0.0) {
-            return Err(format!(
-                "latency_s must be a finite number >= 0, got {}",
-                self.latency_s
+            return Err(ParamError::out_of_range(
+                "latency_s",
+                "a finite number >= 0",
+                self.latency_s,
             ));
         }
         if !(0.0..=1.0).contains(&self.drop_probability) {
-            return Err(format!(
-                "drop_probability must be in [0, 1], got {}",
-                self.drop_probability
+            return Err(ParamError::out_of_range(
+                "drop_probability",
+                "in [0, 1]",
+                self.drop_probability,
             ));
         }
         if !(self.max_extrapolation_s.is_finite() && self.max_extrapolation_s >= 0.0) {
-            return Err(format!(
-                "max_extrapolation_s must be a finite number >= 0, got {}",
-                self.max_extrapolation_s
+            return Err(ParamError::out_of_range(
+                "max_extrapolation_s",
+                "a finite number >= 0",
+                self.max_extrapolation_s,
             ));
         }
         Ok(())
@@ -457,6 +463,9 @@ mod tests {
             DropPolicy::parse("extrapolate"),
             Ok(DropPolicy::Extrapolate)
         );
-        assert!(DropPolicy::parse("guess").unwrap_err().contains("guess"));
+        assert!(DropPolicy::parse("guess")
+            .unwrap_err()
+            .to_string()
+            .contains("guess"));
     }
 }

@@ -17,7 +17,7 @@ pub mod switching;
 pub mod trail;
 
 pub use controller::{C1Input, FormationController, Slot};
-pub use follower::{broadcast, C2Target, Follower, FollowerSpec};
+pub use follower::{broadcast, C2Target, Follower, FollowerError, FollowerSpec};
 pub use link::{Broadcast, DropPolicy, Link, LinkConfig};
 pub use reference::{reference_point, Offset};
 pub use stats::{FollowerMetrics, FollowerStats, FormationMetrics};

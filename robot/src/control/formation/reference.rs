@@ -11,6 +11,8 @@
 //!
 //! The paper uses d = 50 cm and β = 5π/6 (150°): behind the leader and to its right.
 
+use crate::error::ParamError;
+
 /// Where a follower sits relative to the robot it follows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Offset {
@@ -28,15 +30,19 @@ impl Offset {
     };
 
     /// Builds an offset from the scenario form `[distance_cm, bearing_deg]`.
-    pub fn from_cm_deg(distance_cm: f64, bearing_deg: f64) -> Result<Offset, String> {
+    pub fn from_cm_deg(distance_cm: f64, bearing_deg: f64) -> Result<Offset, ParamError> {
         if !distance_cm.is_finite() || distance_cm < 0.0 {
-            return Err(format!(
-                "offset distance must be a finite number >= 0 cm, got {distance_cm}"
+            return Err(ParamError::out_of_range(
+                "offset distance",
+                "a finite number >= 0 cm",
+                distance_cm,
             ));
         }
         if !bearing_deg.is_finite() {
-            return Err(format!(
-                "offset bearing must be a finite number of degrees, got {bearing_deg}"
+            return Err(ParamError::out_of_range(
+                "offset bearing",
+                "a finite number of degrees",
+                bearing_deg,
             ));
         }
         Ok(Offset {

@@ -128,7 +128,7 @@ pub fn follower_spec<E>(
         ));
     };
     let [d, b] = *offset.get_ref();
-    let offset = Offset::from_cm_deg(d, b).map_err(|e| err(offset.span(), e))?;
+    let offset = Offset::from_cm_deg(d, b).map_err(|e| err(offset.span(), e.to_string()))?;
     let mut spec = FollowerSpec::new(follow.get_ref().clone(), offset);
     if let Some(l) = raw.link {
         spec.link = link_config(l, err)?;
@@ -137,7 +137,7 @@ pub fn follower_spec<E>(
         spec.switching = Some(switch_config(s, sensor_range, err)?);
     }
     if let Some(v) = raw.c2_target {
-        spec.c2_target = C2Target::parse(v.get_ref()).map_err(|e| err(v.span(), e))?;
+        spec.c2_target = C2Target::parse(v.get_ref()).map_err(|e| err(v.span(), e.to_string()))?;
     }
     if let Some(r) = raw.formation_rules {
         let path = PathBuf::from(r.get_ref());
@@ -165,12 +165,12 @@ fn link_config<E>(raw: &Spanned<RawLink>, err: ErrorAt<E>) -> Result<LinkConfig,
         c.seed = *v.get_ref();
     }
     if let Some(v) = &l.on_drop {
-        c.on_drop = DropPolicy::parse(v.get_ref()).map_err(|e| err(v.span(), e))?;
+        c.on_drop = DropPolicy::parse(v.get_ref()).map_err(|e| err(v.span(), e.to_string()))?;
     }
     if let Some(v) = &l.max_extrapolation_s {
         c.max_extrapolation_s = finite(v, |x| x >= 0.0, "a finite number >= 0", err)?;
     }
-    c.validate().map_err(|e| err(raw.span(), e))?;
+    c.validate().map_err(|e| err(raw.span(), e.to_string()))?;
     Ok(c)
 }
 
@@ -197,7 +197,7 @@ fn switch_config<E>(
     if let Some(v) = &s.exit_near_cm {
         c.exit_near_cm = finite(v, nonneg, "a finite number >= 0", err)?;
     }
-    c.validate().map_err(|e| err(raw.span(), e))?;
+    c.validate().map_err(|e| err(raw.span(), e.to_string()))?;
     Ok(c)
 }
 

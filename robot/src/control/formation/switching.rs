@@ -26,6 +26,8 @@
 //! time, so a ray flickering at the edge of its range, or a leader whose
 //! avoidance flag drops for one step, does not make the follower chatter.
 
+use crate::error::ParamError;
+
 /// The controller a follower is driven by.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
@@ -73,29 +75,33 @@ impl SwitchConfig {
     }
 
     /// Checks that the thresholds make a hysteresis.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
         if !(self.enter_cm.is_finite() && self.enter_cm > 0.0) {
-            return Err(format!("enter_cm must be > 0, got {}", self.enter_cm));
+            return Err(ParamError::out_of_range("enter_cm", "> 0", self.enter_cm));
         }
         if !(self.exit_cm.is_finite() && self.exit_cm >= self.enter_cm) {
-            return Err(format!(
-                "exit_cm ({}) must be finite and >= enter_cm ({})",
-                self.exit_cm, self.enter_cm
-            ));
+            return Err(ParamError::Below {
+                name: "exit_cm",
+                value: self.exit_cm,
+                bound_name: "enter_cm",
+                bound: self.enter_cm,
+            });
         }
         if !(self.hold_s.is_finite() && self.hold_s >= 0.0) {
-            return Err(format!("hold_s must be >= 0, got {}", self.hold_s));
+            return Err(ParamError::out_of_range("hold_s", ">= 0", self.hold_s));
         }
         if !(self.exit_angle_deg >= 0.0 && self.exit_angle_deg <= 180.0) {
-            return Err(format!(
-                "exit_angle_deg must be in [0, 180], got {}",
-                self.exit_angle_deg
+            return Err(ParamError::out_of_range(
+                "exit_angle_deg",
+                "in [0, 180]",
+                self.exit_angle_deg,
             ));
         }
         if !(self.exit_near_cm >= 0.0 && self.exit_near_cm.is_finite()) {
-            return Err(format!(
-                "exit_near_cm must be >= 0, got {}",
-                self.exit_near_cm
+            return Err(ParamError::out_of_range(
+                "exit_near_cm",
+                ">= 0",
+                self.exit_near_cm,
             ));
         }
         Ok(())
