@@ -6,20 +6,17 @@
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use robot::blocks::kinematics::Pose;
 use robot::blocks::sensors::SensorSet;
+use robot::rng::SplitMix64;
 use robot::world::geometry::Segment;
 use robot::world::obstacles::{IndexKind, ObstacleMap};
 
-fn splitmix(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    (z ^ (z >> 31)) as f64 / u64::MAX as f64
+fn splitmix(g: &mut SplitMix64) -> f64 {
+    g.next_f64()
 }
 
 /// `n` segments of 10-60 cm at a density of about one per 60 × 60 cm.
 fn field(n: usize, seed: u64) -> Vec<Segment> {
-    let mut s = seed;
+    let mut s = SplitMix64::new(seed);
     let side = 60.0 * (n as f64).sqrt();
     (0..n)
         .map(|_| {
@@ -37,7 +34,7 @@ fn bench(c: &mut Criterion) {
     for n in [6usize, 16, 32, 48, 64, 128, 1024, 8192] {
         let segs = field(n, n as u64);
         let side = 60.0 * (n as f64).sqrt();
-        let mut s = 99;
+        let mut s = SplitMix64::new(99);
         let poses: Vec<Pose> = (0..256)
             .map(|_| {
                 Pose::new(

@@ -180,9 +180,9 @@ fn the_column_and_the_line_succeed() {
 /// target (so the follower's slot is free there too). The leader starts facing the
 /// target ±30°, the follower in the paper's slot. Written as scenario TOML.
 fn sparse_field(seed: u64, n: usize) -> String {
-    let mut r = robot::world::fields::Rng::new(seed ^ 0xF0F0_1234_5678_9ABC);
-    let bearing = r.uniform() * std::f64::consts::TAU;
-    let dist = 350.0 + 150.0 * r.uniform();
+    let mut r = robot::world::fields::field_rng(seed ^ 0xF0F0_1234_5678_9ABC);
+    let bearing = r.next_f64() * std::f64::consts::TAU;
+    let dist = 350.0 + 150.0 * r.next_f64();
     let (ux, uy) = (bearing.sin(), bearing.cos());
     let target = [dist * ux, dist * uy];
     let start = nalgebra::Point2::origin();
@@ -192,11 +192,11 @@ fn sparse_field(seed: u64, n: usize) -> String {
         if walls.len() >= n {
             break;
         }
-        let along = (0.2 + 0.6 * r.uniform()) * dist;
-        let side = (r.uniform() - 0.5) * 160.0;
+        let along = (0.2 + 0.6 * r.next_f64()) * dist;
+        let side = (r.next_f64() - 0.5) * 160.0;
         let (cx, cy) = (along * ux + side * uy, along * uy - side * ux);
-        let a = bearing + std::f64::consts::FRAC_PI_2 + (r.uniform() - 0.5) * 1.4;
-        let half = 0.5 * (40.0 + 80.0 * r.uniform());
+        let a = bearing + std::f64::consts::FRAC_PI_2 + (r.next_f64() - 0.5) * 1.4;
+        let half = 0.5 * (40.0 + 80.0 * r.next_f64());
         let (dx, dy) = (half * a.sin(), half * a.cos());
         let w = Segment::new(cx - dx, cy - dy, cx + dx, cy + dy);
         if w.distance_to(start) < 70.0 || w.distance_to(goal) < 70.0 {
@@ -210,7 +210,7 @@ fn sparse_field(seed: u64, n: usize) -> String {
         }
         walls.push(w);
     }
-    let heading = bearing + (r.uniform() - 0.5) * 60f64.to_radians();
+    let heading = bearing + (r.next_f64() - 0.5) * 60f64.to_radians();
     let slot = robot::control::formation::reference_point(
         0.0,
         0.0,

@@ -8,27 +8,14 @@
 //! away in a random direction, keep obstacles 25-30 cm from the start and the target,
 //! and keep gaps between obstacles wide enough for a 10 cm robot.
 
+use crate::rng::SplitMix64;
 use crate::world::geometry::{ray_segment, Segment};
 use nalgebra::Point2;
 
-/// SplitMix64: a small seeded generator, uniform in [0, 1).
-#[derive(Debug, Clone)]
-pub struct Rng(u64);
-
-impl Rng {
-    /// A generator seeded with `seed`.
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed ^ 0xD1B5_4A32_D192_ED03)
-    }
-
-    /// The next number in [0, 1).
-    pub fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
+/// The generator of a field of seed `seed` (the crate's one [`SplitMix64`], its
+/// seed mixed so that nearby seeds give unrelated fields).
+pub fn field_rng(seed: u64) -> SplitMix64 {
+    SplitMix64::new(seed ^ 0xD1B5_4A32_D192_ED03)
 }
 
 /// Distance between two segments (0 when they cross).
@@ -61,9 +48,9 @@ fn to_toml(name: &str, target: [f64; 2], obstacles: &[Segment], heading_deg: f64
 /// Up to `n` walls, 60-200 cm long, across the line from the start to a target
 /// 350-500 cm away, tilted up to ±40° from perpendicular to it, at least 35 cm apart.
 pub fn wall_field(seed: u64, n: usize) -> String {
-    let mut r = Rng::new(seed);
-    let bearing = r.uniform() * std::f64::consts::TAU;
-    let dist = 350.0 + 150.0 * r.uniform();
+    let mut r = field_rng(seed);
+    let bearing = r.next_f64() * std::f64::consts::TAU;
+    let dist = 350.0 + 150.0 * r.next_f64();
     let (ux, uy) = (bearing.sin(), bearing.cos());
     let target = [dist * ux, dist * uy];
     let (start, goal) = (Point2::origin(), Point2::new(target[0], target[1]));
@@ -72,11 +59,11 @@ pub fn wall_field(seed: u64, n: usize) -> String {
         if walls.len() >= n {
             break;
         }
-        let along = (0.15 + 0.7 * r.uniform()) * dist;
-        let side = (r.uniform() - 0.5) * 160.0;
+        let along = (0.15 + 0.7 * r.next_f64()) * dist;
+        let side = (r.next_f64() - 0.5) * 160.0;
         let (cx, cy) = (along * ux + side * uy, along * uy - side * ux);
-        let a = bearing + std::f64::consts::FRAC_PI_2 + (r.uniform() - 0.5) * 1.4;
-        let half = 0.5 * (60.0 + 140.0 * r.uniform());
+        let a = bearing + std::f64::consts::FRAC_PI_2 + (r.next_f64() - 0.5) * 1.4;
+        let half = 0.5 * (60.0 + 140.0 * r.next_f64());
         let (dx, dy) = (half * a.sin(), half * a.cos());
         let w = Segment::new(cx - dx, cy - dy, cx + dx, cy + dy);
         if w.distance_to(start) < 30.0 || w.distance_to(goal) < 30.0 {
@@ -87,16 +74,16 @@ pub fn wall_field(seed: u64, n: usize) -> String {
         }
         walls.push(w);
     }
-    let heading = r.uniform() * 360.0 - 180.0;
+    let heading = r.next_f64() * 360.0 - 180.0;
     to_toml(&format!("walls{seed}"), target, &walls, heading)
 }
 
 /// Up to `n` segments, 20-100 cm long, in any direction, within 150 cm of the line
 /// from the start to a target 300-450 cm away, at least 25 cm apart.
 pub fn clutter_field(seed: u64, n: usize) -> String {
-    let mut r = Rng::new(seed.wrapping_add(0x5EED));
-    let bearing = r.uniform() * std::f64::consts::TAU;
-    let dist = 300.0 + 150.0 * r.uniform();
+    let mut r = field_rng(seed.wrapping_add(0x5EED));
+    let bearing = r.next_f64() * std::f64::consts::TAU;
+    let dist = 300.0 + 150.0 * r.next_f64();
     let (ux, uy) = (bearing.sin(), bearing.cos());
     let target = [dist * ux, dist * uy];
     let (start, goal) = (Point2::origin(), Point2::new(target[0], target[1]));
@@ -105,11 +92,11 @@ pub fn clutter_field(seed: u64, n: usize) -> String {
         if segs.len() >= n {
             break;
         }
-        let along = r.uniform() * dist;
-        let side = (r.uniform() - 0.5) * 300.0;
+        let along = r.next_f64() * dist;
+        let side = (r.next_f64() - 0.5) * 300.0;
         let (cx, cy) = (along * ux + side * uy, along * uy - side * ux);
-        let a = r.uniform() * std::f64::consts::PI;
-        let half = 0.5 * (20.0 + 80.0 * r.uniform());
+        let a = r.next_f64() * std::f64::consts::PI;
+        let half = 0.5 * (20.0 + 80.0 * r.next_f64());
         let (dx, dy) = (half * a.cos(), half * a.sin());
         let s = Segment::new(cx - dx, cy - dy, cx + dx, cy + dy);
         if s.distance_to(start) < 25.0 || s.distance_to(goal) < 25.0 {
@@ -120,7 +107,7 @@ pub fn clutter_field(seed: u64, n: usize) -> String {
         }
         segs.push(s);
     }
-    let heading = r.uniform() * 360.0 - 180.0;
+    let heading = r.next_f64() * 360.0 - 180.0;
     to_toml(&format!("clutter{seed}"), target, &segs, heading)
 }
 

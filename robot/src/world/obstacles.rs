@@ -270,18 +270,15 @@ impl Grid {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::rng::SplitMix64;
     use crate::world::geometry::heading_vector;
 
-    /// A deterministic pseudo-random generator for the tests (SplitMix64).
-    fn rng(seed: &mut u64) -> f64 {
-        *seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = *seed;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        (z ^ (z >> 31)) as f64 / u64::MAX as f64
+    /// The tests' random numbers in [0, 1).
+    fn rng(g: &mut SplitMix64) -> f64 {
+        g.next_f64()
     }
 
-    fn random_segments(n: usize, seed: &mut u64) -> Vec<Segment> {
+    fn random_segments(n: usize, seed: &mut SplitMix64) -> Vec<Segment> {
         (0..n)
             .map(|_| {
                 let x = rng(seed) * 1000.0 - 500.0;
@@ -295,7 +292,7 @@ mod tests {
 
     #[test]
     fn grid_equals_brute_force() {
-        let mut seed = 7;
+        let mut seed = SplitMix64::new(7);
         for n in [1, 5, 60, 400] {
             let segs = random_segments(n, &mut seed);
             let brute = ObstacleMap::with_index(segs.clone(), IndexKind::BruteForce);
