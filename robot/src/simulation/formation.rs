@@ -1,7 +1,7 @@
-//! The parts of the simulation loop that concern formations.
-//!
-//! [`crate::simulation::sim::Simulation`] calls these hooks, so a scenario without followers
-//! runs exactly as before:
+//! The formation part of the run loop. The simulation owns it:
+//! [`super::sim::Simulation`] calls these steps, which work on the robots of
+//! [`super::fleet`] with the controllers of [`crate::control::formation`] and never
+//! call back into the loop. A scenario without followers runs as without them:
 //!
 //! 1. [`broadcasts`] at the start of a step: every robot's packet (pose at the
 //!    step's start, the speed and turn rate of its last command, its avoidance
