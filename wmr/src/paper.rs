@@ -7,10 +7,10 @@
 //! the list of deviations from the paper (from `docs/deviations.md`).
 
 use indicatif::{ProgressBar, ProgressStyle};
-use robot::metrics::Metrics;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
-use robot::svg::Figure;
+use robot::simulation::metrics::Metrics;
+use robot::simulation::output::svg::Figure;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -122,7 +122,7 @@ fn job(args: &Args, out: &Path) -> Result<bool, String> {
 
 fn simulate(path: &Path) -> Result<Outcome, String> {
     let scenario = Scenario::load(path).map_err(|e| e.to_string())?;
-    let mut sim = Simulation::new(&scenario, true)?;
+    let mut sim = Simulation::new(&scenario, true).map_err(|e| e.to_string())?;
     let metrics = sim.run();
     let svg = Figure::from_simulation(&sim).render();
     Ok(Outcome { metrics, svg })

@@ -4,9 +4,9 @@
 //! collision), 2 when the run completed but some robot did not, 1 when the
 //! scenario or an output file is bad. The outputs are written in every case.
 
-use robot::metrics::Metrics;
-use robot::scenario::Scenario;
-use robot::sim::Simulation;
+use robot::simulation::metrics::Metrics;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -46,14 +46,14 @@ pub fn run(args: Args) -> ExitCode {
 fn simulate(args: &Args) -> Result<bool, String> {
     let scenario = Scenario::load(&args.file).map_err(|e| e.to_string())?;
     let record = args.svg.is_some() || args.csv.is_some();
-    let mut sim = Simulation::new(&scenario, record)?;
+    let mut sim = Simulation::new(&scenario, record).map_err(|e| e.to_string())?;
     let metrics = sim.run();
     if let Some(path) = &args.svg {
-        let svg = robot::svg::Figure::from_simulation(&sim).render();
+        let svg = robot::simulation::output::svg::Figure::from_simulation(&sim).render();
         std::fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if let Some(path) = &args.csv {
-        std::fs::write(path, robot::csv::render(&sim))
+        std::fs::write(path, robot::simulation::output::csv::render(&sim))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if args.json {

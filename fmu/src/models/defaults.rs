@@ -4,7 +4,7 @@
 //! models share.
 
 use crate::meta::info::DefaultExperiment;
-use robot::scenario::Scenario;
+use robot::simulation::scenario::Scenario;
 
 /// `scenarios/fig16.toml`, compiled in.
 pub const FIG16_TOML: &str = include_str!("../../../scenarios/fig16.toml");

@@ -9,11 +9,11 @@ use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
 use crate::meta::types::Value;
 use crate::model::{Log, Model, ModelError, StateError};
 use crate::values::Values;
-use robot::kinematics::{KinematicsParams, Pose};
-use robot::memory::{MemoryParams, MemoryState};
-use robot::obstacles::ObstacleMap;
-use robot::robot::wheel_travel;
-use robot::sensors::SensorParams;
+use robot::blocks::kinematics::{KinematicsParams, Pose};
+use robot::blocks::sensors::SensorSet;
+use robot::control::memory::{MemoryParams, MemoryState};
+use robot::vehicle::wheel_travel;
+use robot::world::obstacles::ObstacleMap;
 
 /// What the outputs are read from: the live rays and the controller's view.
 pub struct Readings {
@@ -75,7 +75,7 @@ struct SensorState {
 #[derive(Debug, Default)]
 pub struct DistanceSensor {
     map: Option<ObstacleMap>,
-    sensors: SensorParams,
+    sensors: SensorSet,
     memory: MemoryParams,
     state: SensorState,
 }
@@ -103,8 +103,7 @@ impl DistanceSensor {
         if update_memory {
             self.memory.step(
                 &mut self.state.memory,
-                &self.sensors.angles_deg,
-                self.sensors.range,
+                &self.sensors,
                 &raw,
                 self.state.travel,
                 &mut mem,
@@ -112,8 +111,7 @@ impl DistanceSensor {
             self.memory.remember_points(
                 &mut self.state.memory,
                 &pose,
-                &self.sensors.angles_deg,
-                self.sensors.range,
+                &self.sensors,
                 &raw,
                 self.state.travel,
             );
@@ -127,8 +125,8 @@ impl DistanceSensor {
             &self.state.memory,
             &pose,
             radius,
-            radius + robot::sensors::CORRIDOR_MARGIN,
-            self.sensors.range,
+            radius + robot::blocks::sensors::CORRIDOR_MARGIN,
+            self.sensors.reach(),
             &mut view,
         );
         let view = [view[0], view[1], view[2]];
@@ -141,7 +139,7 @@ impl Model for DistanceSensor {
         let (map, sensors, memory) = Self::build(v)?;
         // The memory starts from the first reading, as the robot's does.
         self.state = SensorState {
-            memory: MemoryState::new(sensors.count(), sensors.range),
+            memory: MemoryState::for_sensors(&sensors),
             travel: 0.0,
         };
         self.sensors = sensors;

@@ -1,5 +1,5 @@
 //! `Formation`: a leader and its followers (fig 19 by default), stepped by the
-//! same `robot::sim::Simulation` as `wmr simulate`. Variables are named after the
+//! same `robot::simulation::sim::Simulation` as `wmr simulate`. Variables are named after the
 //! scenario's robots: `leader.x`, `follower1.x`, `follower1.mode`, …
 //!
 //! The variables are declared once: [`VARIABLES`] for the whole formation, and
@@ -19,11 +19,11 @@ use crate::meta::types::{Value, Vr};
 use crate::meta::variable::Variable;
 use crate::model::{Context, Log, Model, ModelError, StateError};
 use crate::values::Values;
-use robot::controller::NAVIGATION_FCL;
-use robot::formation::reference_point;
-use robot::kinematics::Pose;
-use robot::scenario::{RobotSpec, Scenario};
-use robot::sim::Simulation;
+use robot::blocks::kinematics::Pose;
+use robot::control::formation::reference_point;
+use robot::control::fuzzy::NAVIGATION_FCL;
+use robot::simulation::scenario::{RobotSpec, Scenario};
+use robot::simulation::sim::Simulation;
 
 /// The formation-wide outputs.
 pub struct FormationOut {
@@ -262,7 +262,7 @@ impl FormationModel {
                 }
             }
         }
-        Simulation::new(&scenario, false).map_err(ModelError::Error)
+        Simulation::new(&scenario, false).map_err(|e| ModelError::Error(e.to_string()))
     }
 
     fn write(&self, v: &mut Values) {

@@ -1,12 +1,12 @@
 //! `Kinematics`: the WMRD block (equations 1-3 of the paper), integrated exactly
-//! along the arc over each communication step by `robot::kinematics`.
+//! along the arc over each communication step by `robot::blocks::kinematics`.
 
 use super::defaults::ROBOT_EXPERIMENT;
 use crate::meta::info::{ModelInfo, ModelKind};
 use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
 use crate::model::{Log, Model, ModelError, StateError};
 use crate::values::Values;
-use robot::kinematics::{KinematicsParams, Pose, Rates};
+use robot::blocks::kinematics::{KinematicsParams, Pose, Rates};
 
 /// What the outputs are read from: the pose and its rates at the current inputs.
 pub struct KinView {

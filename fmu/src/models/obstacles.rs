@@ -1,7 +1,7 @@
 //! The `obstacles` String parameter: segments `"x1 y1 x2 y2; x1 y1 x2 y2; …"` in cm.
 
 use crate::meta::types::format_real;
-use robot::geometry::Segment;
+use robot::world::geometry::Segment;
 
 /// A malformed `obstacles` string.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

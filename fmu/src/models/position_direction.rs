@@ -1,12 +1,12 @@
-//! `PositionDirection`: distance and bearing error to the target (`robot::position`).
+//! `PositionDirection`: distance and bearing error to the target (`robot::blocks::position`).
 
 use super::defaults::ROBOT_EXPERIMENT;
 use crate::meta::info::{ModelInfo, ModelKind};
 use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
 use crate::model::{Log, Model, ModelError, StateError};
 use crate::values::Values;
-use robot::kinematics::Pose;
-use robot::position::{position_direction, Bearing};
+use robot::blocks::kinematics::Pose;
+use robot::blocks::position::{position_direction, Bearing};
 
 crate::variables! {
     /// The model's variables, in value-reference order. The target defaults to

@@ -1,5 +1,5 @@
 //! `Robot`: the complete WMR (sensors → memory → P&D → fuzzy navigation →
-//! kinematics), stepped by the same `robot::sim::Simulation` that `wmr simulate`
+//! kinematics), stepped by the same `robot::simulation::sim::Simulation` that `wmr simulate`
 //! runs, so both give the same trajectory.
 //!
 //! Timing of the outputs at a communication point t: the pose (`x`, `y`,
@@ -19,14 +19,15 @@ use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
 use crate::meta::types::Value;
 use crate::model::{Context, Log, Model, ModelError, StateError};
 use crate::values::Values;
-use robot::controller::NAVIGATION_FCL;
-use robot::kinematics::{KinematicsParams, Pose};
-use robot::position::position_direction;
-use robot::reflex::ReflexParams;
-use robot::robot::{ControllerSpec, RobotConfig};
-use robot::scenario::Scenario;
-use robot::sensors::SensorParams;
-use robot::sim::{SimRobot, Simulation};
+use robot::blocks::kinematics::{KinematicsParams, Pose};
+use robot::blocks::position::position_direction;
+use robot::blocks::sensors::SensorSet;
+use robot::control::fuzzy::NAVIGATION_FCL;
+use robot::control::reflex::ReflexParams;
+use robot::simulation::fleet::SimRobot;
+use robot::simulation::scenario::Scenario;
+use robot::simulation::sim::Simulation;
+use robot::vehicle::{ControllerSpec, RobotConfig};
 use std::path::PathBuf;
 
 fn start_pose() -> Pose {
@@ -155,10 +156,7 @@ impl RobotModel {
                 max_wheel_speed: v.real(MAX_WHEEL_SPEED),
                 ..KinematicsParams::default()
             },
-            sensors: SensorParams {
-                range: v.real(SENSOR_RANGE),
-                ..SensorParams::default()
-            },
+            sensors: SensorSet::paper(v.real(SENSOR_RANGE)),
             memory: memory_params(v, SIDE_HOLD, FRONT_HOLD, RELEASE)?,
             controller: ControllerSpec::Fuzzy { rules, origin },
             reflex: ReflexParams::default(),
@@ -207,7 +205,8 @@ pub fn resting_signals(sim: &mut Simulation) {
 impl Model for RobotModel {
     fn initialize(&mut self, v: &mut Values, _log: &mut Log) -> Result<(), ModelError> {
         let scenario = self.scenario(v)?;
-        let mut sim = Simulation::new(&scenario, false).map_err(ModelError::Error)?;
+        let mut sim =
+            Simulation::new(&scenario, false).map_err(|e| ModelError::Error(e.to_string()))?;
         resting_signals(&mut sim);
         self.sim = Some(sim);
         self.write(v);

@@ -1,7 +1,7 @@
-//! The parts of the simulation loop that concern formations.
-//!
-//! [`crate::sim::Simulation`] calls these hooks, so a scenario without followers
-//! runs exactly as before:
+//! The formation part of the run loop. The simulation owns it:
+//! [`super::sim::Simulation`] calls these steps, which work on the robots of
+//! [`super::fleet`] with the controllers of [`crate::control::formation`] and never
+//! call back into the loop. A scenario without followers runs as without them:
 //!
 //! 1. [`broadcasts`] at the start of a step: every robot's packet (pose at the
 //!    step's start, the speed and turn rate of its last command, its avoidance
@@ -23,24 +23,22 @@
 //! stopped, and the follower is within [`ARRIVAL_RADIUS`] of its true slot and has
 //! stopped too (both wheels below [`STOP_SPEED`]).
 
-use super::follower::{broadcast, Follower};
-use super::link::Broadcast;
-use super::reference::reference_point;
-use super::spec::root_of;
-use super::stats::{FollowerMetrics, FormationMetrics, SETTLE_S};
-use super::switching::Mode;
-use crate::scenario::Scenario;
-use crate::sim::{SimRobot, ARRIVAL_RADIUS};
+use super::fleet::{SimRobot, ARRIVAL_RADIUS};
+use super::scenario::Scenario;
+use super::SimError;
+use crate::control::formation::follower::{broadcast, Follower, STOP_SPEED};
+use crate::control::formation::link::Broadcast;
+use crate::control::formation::reference::reference_point;
+use crate::control::formation::spec::root_of;
+use crate::control::formation::stats::{FollowerMetrics, FormationMetrics, SETTLE_S};
+use crate::control::formation::switching::Mode;
 
 /// Fraction of the ray range below which a leader's reading counts as avoiding
 /// (the followers' default C2 entry threshold uses the same fraction).
 pub const LEADER_AVOID_FRACTION: f64 = 0.9;
 
-/// Wheel speeds below this (cm/s) count as stopped.
-pub const STOP_SPEED: f64 = 0.5;
-
 /// Builds the followers of `scenario` into `robots` (same order).
-pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), String> {
+pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), SimError> {
     let followed: Vec<Option<usize>> = scenario
         .robots
         .iter()
@@ -52,16 +50,19 @@ pub fn attach(scenario: &Scenario, robots: &mut [SimRobot]) -> Result<(), String
         .collect();
     for (i, spec) in scenario.robots.iter().enumerate() {
         let Some(f) = &spec.follower else { continue };
-        let j = followed[i].ok_or_else(|| {
-            format!(
-                "robot `{}`: follows unknown robot `{}`",
-                spec.name, f.follow
-            )
+        let j = followed[i].ok_or_else(|| SimError::UnknownLeader {
+            robot: spec.name.clone(),
+            follows: f.follow.clone(),
         })?;
         let root = root_of(&followed, i);
         let radius = scenario.robots[j].config.kinematics.radius;
-        let follower = Follower::new(f, j, root, spec.config.sensors.range, radius)
-            .map_err(|e| format!("robot `{}`: {e}", spec.name))?;
+        let follower =
+            Follower::new(f, j, root, spec.config.sensors.reach(), radius).map_err(|source| {
+                SimError::Follower {
+                    robot: spec.name.clone(),
+                    source,
+                }
+            })?;
         let lead = robots[j].state.pose;
         robots[i].target = reference_point(lead.x, lead.y, lead.theta, f.offset);
         robots[i].follower = Some(follower);
@@ -104,7 +105,8 @@ pub fn broadcasts(t: f64, steps: u64, robots: &[SimRobot], out: &mut Vec<Broadca
                     && r.signals
                         .memory
                         .iter()
-                        .any(|&m| m < LEADER_AVOID_FRACTION * c.sensors.range)
+                        .zip(c.sensors.rays())
+                        .any(|(&m, ray)| m < LEADER_AVOID_FRACTION * ray.range)
             }
         };
         broadcast(

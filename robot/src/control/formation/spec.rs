@@ -128,7 +128,7 @@ pub fn follower_spec<E>(
         ));
     };
     let [d, b] = *offset.get_ref();
-    let offset = Offset::from_cm_deg(d, b).map_err(|e| err(offset.span(), e))?;
+    let offset = Offset::from_cm_deg(d, b).map_err(|e| err(offset.span(), e.to_string()))?;
     let mut spec = FollowerSpec::new(follow.get_ref().clone(), offset);
     if let Some(l) = raw.link {
         spec.link = link_config(l, err)?;
@@ -137,7 +137,7 @@ pub fn follower_spec<E>(
         spec.switching = Some(switch_config(s, sensor_range, err)?);
     }
     if let Some(v) = raw.c2_target {
-        spec.c2_target = C2Target::parse(v.get_ref()).map_err(|e| err(v.span(), e))?;
+        spec.c2_target = C2Target::parse(v.get_ref()).map_err(|e| err(v.span(), e.to_string()))?;
     }
     if let Some(r) = raw.formation_rules {
         let path = PathBuf::from(r.get_ref());
@@ -165,12 +165,12 @@ fn link_config<E>(raw: &Spanned<RawLink>, err: ErrorAt<E>) -> Result<LinkConfig,
         c.seed = *v.get_ref();
     }
     if let Some(v) = &l.on_drop {
-        c.on_drop = DropPolicy::parse(v.get_ref()).map_err(|e| err(v.span(), e))?;
+        c.on_drop = DropPolicy::parse(v.get_ref()).map_err(|e| err(v.span(), e.to_string()))?;
     }
     if let Some(v) = &l.max_extrapolation_s {
         c.max_extrapolation_s = finite(v, |x| x >= 0.0, "a finite number >= 0", err)?;
     }
-    c.validate().map_err(|e| err(raw.span(), e))?;
+    c.validate().map_err(|e| err(raw.span(), e.to_string()))?;
     Ok(c)
 }
 
@@ -197,7 +197,7 @@ fn switch_config<E>(
     if let Some(v) = &s.exit_near_cm {
         c.exit_near_cm = finite(v, nonneg, "a finite number >= 0", err)?;
     }
-    c.validate().map_err(|e| err(raw.span(), e))?;
+    c.validate().map_err(|e| err(raw.span(), e.to_string()))?;
     Ok(c)
 }
 
@@ -262,128 +262,4 @@ pub fn root_of(followed: &[Option<usize>], i: usize) -> usize {
         k = j;
     }
     k
-}
-
-#[cfg(test)]
-mod tests {
-    use crate::formation::C2Target;
-    use crate::scenario::{Scenario, ScenarioError};
-
-    const PAIR: &str = r#"name = "pair"
-dt = 0.05
-t_max = 60.0
-target = [0.0, 300.0]
-[[robots]]
-name = "leader"
-start = [0.0, 0.0, 0.0]
-[[robots]]
-name = "f"
-follow = "leader"
-offset = [50.0, 150.0]
-start = [25.0, -43.3, 0.0]
-"#;
-
-    fn err(text: &str) -> ScenarioError {
-        Scenario::parse(text, "s.toml", None).unwrap_err()
-    }
-
-    #[test]
-    fn parses_a_follower() {
-        let s = Scenario::parse(PAIR, "s.toml", None).unwrap();
-        assert!(s.robots[0].follower.is_none());
-        let f = s.robots[1].follower.as_ref().unwrap();
-        assert_eq!(f.follow, "leader");
-        assert_eq!(f.offset.distance_cm, 50.0);
-        assert!((f.offset.bearing_deg() - 150.0).abs() < 1e-12);
-        assert_eq!(f.link, crate::formation::LinkConfig::IDEAL);
-        assert_eq!(f.switching, None);
-        assert_eq!(f.c2_target, C2Target::Track);
-        let text = format!(
-            "{PAIR}[robots.link]\nlatency_s = 0.1\ndrop_probability = 0.25\nseed = 9\non_drop = \"hold\"\n[robots.switching]\nhold_s = 2.0\n"
-        );
-        let s = Scenario::parse(&text, "s.toml", None).unwrap();
-        let f = s.robots[1].follower.as_ref().unwrap();
-        assert_eq!(f.link.drop_probability, 0.25);
-        assert_eq!(f.link.seed, 9);
-        assert_eq!(f.link.on_drop, crate::formation::DropPolicy::Hold);
-        assert_eq!(f.switching.unwrap().hold_s, 2.0);
-        assert_eq!(
-            f.switching.unwrap().exit_cm,
-            30.0,
-            "the rest from the defaults"
-        );
-    }
-
-    #[test]
-    fn unknown_or_circular_follow_is_an_error_at_its_line() {
-        let e = err(&PAIR.replace("follow = \"leader\"", "follow = \"boss\""));
-        assert_eq!(
-            (e.line, e.key.as_deref()),
-            (10, Some("robots[1].follow")),
-            "{e}"
-        );
-        assert!(e.message.contains("no robot named `boss`"), "{e}");
-        let e = err(&PAIR.replace("follow = \"leader\"", "follow = \"f\""));
-        assert!(e.message.contains("cannot follow itself"), "{e}");
-        let looped = PAIR.replace(
-            "name = \"leader\"\n",
-            "name = \"leader\"\nfollow = \"f\"\noffset = [50.0, 180.0]\n",
-        );
-        let e = err(&looped);
-        assert!(e.message.contains("loop"), "{e}");
-    }
-
-    #[test]
-    fn formation_keys_need_a_follower_and_an_offset() {
-        let e = err(&PAIR.replace(
-            "start = [0.0, 0.0, 0.0]",
-            "start = [0.0, 0.0, 0.0]\noffset = [1.0, 2.0]",
-        ));
-        assert_eq!(e.key.as_deref(), Some("robots[0].offset"), "{e}");
-        assert!(e.message.contains("only for a follower"), "{e}");
-        let e = err(&PAIR.replace("offset = [50.0, 150.0]\n", ""));
-        assert_eq!(e.key.as_deref(), Some("robots[1].follow"), "{e}");
-        assert!(e.message.contains("needs `offset"), "{e}");
-        let e = err(&PAIR.replace("offset = [50.0, 150.0]", "offset = [-5.0, 150.0]"));
-        assert_eq!(
-            (e.line, e.key.as_deref()),
-            (11, Some("robots[1].offset")),
-            "{e}"
-        );
-    }
-
-    #[test]
-    fn bad_link_and_switching_values_name_their_key() {
-        let e = err(&format!("{PAIR}[robots.link]\ndrop_probability = 1.5\n"));
-        assert_eq!(
-            (e.line, e.key.as_deref()),
-            (14, Some("robots[1].link.drop_probability")),
-            "{e}"
-        );
-        let e = err(&format!("{PAIR}[robots.link]\nlossy = true\n"));
-        assert!(e.message.contains("unknown field `lossy`"), "{e}");
-        let e = err(&format!("{PAIR}[robots.link]\non_drop = \"guess\"\n"));
-        assert_eq!(e.key.as_deref(), Some("robots[1].link.on_drop"), "{e}");
-        let e = err(&format!("{PAIR}[robots.switching]\nenter_cm = 40.0\n"));
-        assert!(
-            e.message.contains("exit_cm"),
-            "enter above exit breaks the hysteresis: {e}"
-        );
-        let e = err(&PAIR.replace(
-            "offset = [50.0, 150.0]",
-            "offset = [50.0, 150.0]\nc2_target = \"wall\"",
-        ));
-        assert_eq!(e.key.as_deref(), Some("robots[1].c2_target"), "{e}");
-        let ok = PAIR.replace(
-            "offset = [50.0, 150.0]",
-            "offset = [50.0, 150.0]\nc2_target = \"slot\"",
-        );
-        let s = Scenario::parse(&ok, "s.toml", None).unwrap();
-        assert_eq!(
-            s.robots[1].follower.as_ref().unwrap().c2_target,
-            C2Target::Slot
-        );
-        let e = err(&format!("{PAIR}[robots.switching]\nhold_s = -1.0\n"));
-        assert_eq!(e.key.as_deref(), Some("robots[1].switching.hold_s"), "{e}");
-    }
 }

@@ -11,15 +11,13 @@ pub mod controller;
 pub mod follower;
 pub mod link;
 pub mod reference;
-pub mod rng;
-pub mod run;
 pub mod spec;
 pub mod stats;
 pub mod switching;
 pub mod trail;
 
 pub use controller::{C1Input, FormationController, Slot};
-pub use follower::{broadcast, C2Target, Follower, FollowerSpec};
+pub use follower::{broadcast, C2Target, Follower, FollowerError, FollowerSpec};
 pub use link::{Broadcast, DropPolicy, Link, LinkConfig};
 pub use reference::{reference_point, Offset};
 pub use stats::{FollowerMetrics, FollowerStats, FormationMetrics};
