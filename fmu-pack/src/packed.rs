@@ -14,7 +14,7 @@ pub fn packed_models() -> Result<Vec<ModelInfo>, PackError> {
     models.push(fuzzy_controller::info(
         fuzzy_controller::DEFAULT_NAME,
         fmu::models::defaults::RULES_FILE,
-        robot::controller::NAVIGATION_FCL,
+        robot::control::fuzzy::NAVIGATION_FCL,
     )?);
     Ok(models)
 }

@@ -26,7 +26,7 @@ fn fig16_obstacles() -> Value {
 }
 
 fn default_range() -> Value {
-    Value::Real(SensorParams::default().range)
+    Value::Real(SensorSet::default().reach())
 }
 
 crate::variables! {
@@ -82,14 +82,13 @@ pub struct DistanceSensor {
 
 impl DistanceSensor {
     /// The map, sensor and memory parameters the values describe.
-    fn build(v: &Values) -> Result<(ObstacleMap, SensorParams, MemoryParams), ModelError> {
+    fn build(v: &Values) -> Result<(ObstacleMap, SensorSet, MemoryParams), ModelError> {
         let segs = obstacles::parse(v.string(vr::OBSTACLES))
             .map_err(|e| ModelError::Error(e.to_string()))?;
-        let sensors = SensorParams {
-            range: v.real(vr::SENSOR_RANGE),
-            ..SensorParams::default()
-        };
-        sensors.validate().map_err(ModelError::Error)?;
+        let sensors = SensorSet::paper(v.real(vr::SENSOR_RANGE));
+        sensors
+            .validate()
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         let memory = memory_params(v, vr::SIDE_HOLD, vr::FRONT_HOLD, vr::RELEASE)?;
         Ok((ObstacleMap::new(segs), sensors, memory))
     }

@@ -4,7 +4,7 @@
 use crate::meta::types::{Value, Vr};
 use crate::model::ModelError;
 use crate::values::Values;
-use robot::memory::MemoryParams;
+use robot::control::memory::MemoryParams;
 
 /// Default of `side_hold` (the robot crate's).
 pub fn side_hold() -> Value {
@@ -43,6 +43,6 @@ pub fn memory_params(
         release: v.real(release),
         ..MemoryParams::default()
     };
-    p.validate().map_err(ModelError::Error)?;
+    p.validate().map_err(|e| ModelError::Error(e.to_string()))?;
     Ok(p)
 }

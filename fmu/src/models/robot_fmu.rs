@@ -58,7 +58,7 @@ fn max_wheel_speed() -> Value {
     Value::Real(KinematicsParams::default().max_wheel_speed)
 }
 fn sensor_range() -> Value {
-    Value::Real(SensorParams::default().range)
+    Value::Real(SensorSet::default().reach())
 }
 fn obstacles_fig16() -> Value {
     Value::String(obstacles::format(&fig16().obstacles))
@@ -255,7 +255,8 @@ impl Model for RobotModel {
         let scenario = self
             .scenario(values)
             .map_err(|e| StateError::Rebuild(e.message().to_string()))?;
-        let mut sim = Simulation::new(&scenario, false).map_err(StateError::Rebuild)?;
+        let mut sim =
+            Simulation::new(&scenario, false).map_err(|e| StateError::Rebuild(e.to_string()))?;
         load_sim(&mut sim, snap)?;
         self.sim = Some(sim);
         Ok(())

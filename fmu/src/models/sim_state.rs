@@ -4,9 +4,10 @@
 //! into a simulation freshly built from the same parameters, without replaying.
 
 use crate::model::StateError;
-use robot::formation::follower::FollowerMemory;
-use robot::robot::{RobotState, Signals};
-use robot::sim::{RobotStats, Simulation};
+use robot::control::formation::follower::FollowerMemory;
+use robot::simulation::fleet::RobotStats;
+use robot::simulation::sim::Simulation;
+use robot::vehicle::{RobotState, Signals};
 use serde::{Deserialize, Serialize};
 
 /// One robot's saved state.
