@@ -39,9 +39,9 @@ def main(fmu, scenario_path, json_path):
     ok = len(res) == steps + 1
     for want in native["robots"]:
         n = want["name"]
-        err = math.hypot(last[f"{n}.x"] - want["final"][0], last[f"{n}.y"] - want["final"][1])
+        err = math.hypot(last[f"{n}.x"] - want["final"]["x"], last[f"{n}.y"] - want["final"]["y"])
         col = int(last[f"{n}.collisions"])
-        print(f"{sc['name']} {n}: native final ({want['final'][0]:.9f}, {want['final'][1]:.9f}), "
+        print(f"{sc['name']} {n}: native final ({want['final']['x']:.9f}, {want['final']['y']:.9f}), "
               f"FMU ({last[f'{n}.x']:.9f}, {last[f'{n}.y']:.9f}), |diff| = {err:.3e} cm, "
               f"collisions {want['collisions']}/{col}")
         ok = ok and err <= TOL_CM and col == want["collisions"]

@@ -39,7 +39,7 @@ def main(fmu, scenario_path, json_path):
     res = fmpy.simulate_fmu(fmu, stop_time=steps * dt, output_interval=dt, start_values=start_values)
     last = res[-1]
     want = native["robots"][0]
-    fx, fy = want["final"][0], want["final"][1]
+    fx, fy = want["final"]["x"], want["final"]["y"]
     err = math.hypot(last["x"] - fx, last["y"] - fy)
     print(f"{sc['name']}: {steps} steps of {dt} s; native final ({fx:.9f}, {fy:.9f}), "
           f"FMU final ({last['x']:.9f}, {last['y']:.9f}), |diff| = {err:.3e} cm; "

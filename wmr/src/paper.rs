@@ -243,7 +243,7 @@ mod tests {
         let metrics: Metrics = serde_json::from_str(
             r#"{"name":"figX","reached":false,"time_s":12.5,"formation_rms_cm":null,
                 "robots":[{"name":"leader","reached":false,"collisions":2,
-                "min_clearance_cm":null,"path_length_cm":100.0,"final":[0.0,1.0,2.0]}]}"#,
+                "min_clearance_cm":null,"path_length_cm":100.0,"final":{"x":0.0,"y":1.0,"theta_deg":2.0}}]}"#,
         )
         .expect("metrics JSON");
         let outcomes = [Outcome {

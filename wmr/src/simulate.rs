@@ -25,7 +25,7 @@ pub struct Args {
     /// Write the figure (obstacles, start, target, paths) as SVG.
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
-    /// Write the time series (t, x, y, theta, e1..e3, delta_d, delta_theta, v_l, v_r, m1..m3) as CSV.
+    /// Write the time series (t, x, y, theta_rad, e1..e3, delta_d, delta_theta_rad, v_l, v_r, m1..m3) as CSV (cm, s, rad, cm/s).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
 }
@@ -83,9 +83,9 @@ fn print_summary(m: &Metrics) {
             r.collisions,
             clearance,
             r.path_length_cm,
-            r.final_pose[0],
-            r.final_pose[1],
-            r.final_pose[2]
+            r.final_pose.x,
+            r.final_pose.y,
+            r.final_pose.theta_deg
         );
     }
 }

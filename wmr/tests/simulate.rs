@@ -41,9 +41,10 @@ fn json_metrics_for_fig15() {
     assert_eq!(r["collisions"], 0);
     assert!(r["min_clearance_cm"].as_f64().unwrap() > 0.0);
     assert!(r["path_length_cm"].as_f64().unwrap() > 400.0);
-    let fin = r["final"].as_array().unwrap();
-    assert_eq!(fin.len(), 3);
-    let (x, y) = (fin[0].as_f64().unwrap(), fin[1].as_f64().unwrap());
+    let fin = r["final"].as_object().unwrap();
+    assert_eq!(fin.len(), 3, "final: {{x, y, theta_deg}}");
+    assert!(fin["theta_deg"].is_f64());
+    let (x, y) = (fin["x"].as_f64().unwrap(), fin["y"].as_f64().unwrap());
     assert!((x + 350.0).hypot(y - 100.0) <= 5.0);
 }
 
@@ -73,7 +74,7 @@ fn svg_and_csv_files() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "t,x,y,theta,e1,e2,e3,delta_d,delta_theta,v_l,v_r,m1,m2,m3"
+        "t,x,y,theta_rad,e1,e2,e3,delta_d,delta_theta_rad,v_l,v_r,m1,m2,m3"
     );
     let first: Vec<f64> = lines
         .next()

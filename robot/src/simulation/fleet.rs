@@ -45,16 +45,16 @@ impl RobotStats {
     }
 }
 
-/// The columns of a trace: `t, x, y, theta, e1..en, delta_d, delta_theta, v_l, v_r`,
+/// The columns of a trace: `t, x, y, theta_rad, e1..en, delta_d, delta_theta_rad, v_l, v_r`,
 /// then the memory outputs `m1..mn`.
 pub fn trace_columns(n_rays: usize) -> Vec<String> {
-    let mut c: Vec<String> = ["t", "x", "y", "theta"]
+    let mut c: Vec<String> = ["t", "x", "y", "theta_rad"]
         .iter()
         .map(|s| s.to_string())
         .collect();
     c.extend((1..=n_rays).map(|i| format!("e{i}")));
     c.extend(
-        ["delta_d", "delta_theta", "v_l", "v_r"]
+        ["delta_d", "delta_theta_rad", "v_l", "v_r"]
             .iter()
             .map(|s| s.to_string()),
     );

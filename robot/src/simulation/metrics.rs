@@ -4,14 +4,15 @@
 //! {"name": "fig15", "reached": true, "time_s": 141.2,
 //!  "robots": [{"name": "leader", "reached": true, "collisions": 0,
 //!              "min_clearance_cm": 3.1, "path_length_cm": 1387.0,
-//!              "final": [-349.0, 97.0, -80.0]}],
+//!              "final": {"x": -349.0, "y": 97.0, "theta_deg": -80.0}}],
 //!  "formation_rms_cm": null}
 //! ```
 //!
 //! `reached` is arrival within 5 cm of the target with no collision; the scenario's
 //! `reached` is true when every robot's is. `time_s` is the last robot's arrival time,
 //! or the simulated time when some robot did not arrive. `min_clearance_cm` is null
-//! when there was nothing to clear; `final` is `[x, y, theta_deg]`.
+//! when there was nothing to clear; `final` is the last pose, `{x, y}` in cm and
+//! `theta_deg` in degrees (the unit is in the key, as in the CSV's `theta_rad`).
 
 use serde::{Deserialize, Serialize};
 
@@ -48,9 +49,22 @@ pub struct RobotMetrics {
     pub min_clearance_cm: Option<f64>,
     /// Distance travelled, cm.
     pub path_length_cm: f64,
-    /// Final `[x, y, theta_deg]`.
+    /// The last pose.
     #[serde(rename = "final")]
-    pub final_pose: [f64; 3],
+    pub final_pose: FinalPose,
+}
+
+/// A robot's last pose in the metrics: position in cm, heading in degrees
+/// (from +y, clockwise positive).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FinalPose {
+    /// x, cm.
+    pub x: f64,
+    /// y, cm.
+    pub y: f64,
+    /// Heading, degrees.
+    pub theta_deg: f64,
 }
 
 #[cfg(test)]
@@ -69,7 +83,11 @@ mod tests {
                 collisions: 0,
                 min_clearance_cm: Some(2.0),
                 path_length_cm: 10.0,
-                final_pose: [1.0, 2.0, 3.0],
+                final_pose: FinalPose {
+                    x: 1.0,
+                    y: 2.0,
+                    theta_deg: 3.0,
+                },
             }],
             formation_rms_cm: None,
             formation: None,
@@ -95,6 +113,9 @@ mod tests {
                 "reached"
             ]
         );
+        let f = &v["robots"][0]["final"];
+        assert_eq!((f["x"].as_f64(), f["y"].as_f64()), (Some(1.0), Some(2.0)));
+        assert_eq!(f["theta_deg"].as_f64(), Some(3.0));
         assert!(v["formation_rms_cm"].is_null());
         let back: Metrics = serde_json::from_value(v).unwrap();
         assert_eq!(back, m);

@@ -18,7 +18,7 @@
 
 use super::fleet::{trace_columns, RobotStats, SimRobot, Trace, ARRIVAL_RADIUS};
 use super::formation;
-use super::metrics::{Metrics, RobotMetrics};
+use super::metrics::{FinalPose, Metrics, RobotMetrics};
 use super::scenario::{RobotSpec, Scenario};
 use super::SimError;
 use crate::control::formation::Broadcast;
@@ -210,7 +210,11 @@ impl Simulation {
                         .is_finite()
                         .then_some(r.stats.min_clearance),
                     path_length_cm: r.stats.path_length,
-                    final_pose: [p.x, p.y, p.theta.to_degrees()],
+                    final_pose: FinalPose {
+                        x: p.x,
+                        y: p.y,
+                        theta_deg: p.theta.to_degrees(),
+                    },
                 }
             })
             .collect();
@@ -281,7 +285,7 @@ mod tests {
         assert_eq!(r.min_clearance_cm, None, "nothing to clear");
         let trace = sim.robots[0].trace.as_ref().unwrap();
         assert_eq!(trace.rows().count() as u64, sim.steps);
-        assert_eq!(trace.columns[..4], ["t", "x", "y", "theta"]);
+        assert_eq!(trace.columns[..4], ["t", "x", "y", "theta_rad"]);
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! The time series of a run as CSV.
 //!
-//! Columns: `t, x, y, theta, e1..en, delta_d, delta_theta, v_l, v_r, m1..mn` with
+//! Columns: `t, x, y, theta_rad, e1..en, delta_d, delta_theta_rad, v_l, v_r, m1..mn` with
 //! units s, cm, rad, cm/s; `e` are the live ray readings and `m` the readings after
 //! the sensor memory. One row per step, at the step's start, with the wheel speeds
 //! applied during that step. With several robots a leading `robot` column names the
