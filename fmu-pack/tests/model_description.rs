@@ -1,5 +1,5 @@
 //! The checked-in `modelDescription/<Model>.xml` files must equal what the
-//! library generates from its metadata (run with `UPDATE_MODEL_DESCRIPTIONS=1`
+//! library generates from its metadata (run with `BLESS=1`
 //! to rewrite them), and every model's metadata must be consistent.
 
 use std::path::PathBuf;
@@ -13,7 +13,7 @@ fn dir() -> PathBuf {
 
 #[test]
 fn checked_in_model_descriptions_are_current() {
-    let update = std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some();
+    let update = std::env::var_os("BLESS").is_some();
     let models = fmu_pack::packed_models().expect("every model builds its metadata");
     assert!(models.len() >= 4);
     let mut stale = Vec::new();
@@ -29,7 +29,7 @@ fn checked_in_model_descriptions_are_current() {
     }
     assert!(
         stale.is_empty(),
-        "stale modelDescription files (regenerate with UPDATE_MODEL_DESCRIPTIONS=1 cargo test -p fmu-pack --test model_description): {stale:?}"
+        "stale modelDescription files (regenerate with BLESS=1 cargo test -p fmu-pack --test model_description): {stale:?}"
     );
 }
 

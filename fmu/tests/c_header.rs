@@ -1,5 +1,5 @@
 //! The checked-in C header `include/fmu.h` is what cbindgen generates from the
-//! exports (rewrite it with `FMU_BLESS=1`), and `tests/c/fmi2_signatures.c`,
+//! exports (rewrite it with `BLESS=1`), and `tests/c/fmi2_signatures.c`,
 //! which assigns every export to its function-pointer type from the FMI 2.0
 //! standard, compiles against it with gcc, warnings as errors.
 
@@ -24,7 +24,7 @@ fn generate() -> String {
 fn header_is_up_to_date() {
     let header = Path::new(env!("CARGO_MANIFEST_DIR")).join("include/fmu.h");
     let generated = generate();
-    if std::env::var_os("FMU_BLESS").is_some() {
+    if std::env::var_os("BLESS").is_some() {
         std::fs::create_dir_all(header.parent().unwrap()).unwrap();
         std::fs::write(&header, &generated).unwrap();
         return;
@@ -32,7 +32,7 @@ fn header_is_up_to_date() {
     let checked_in = std::fs::read_to_string(&header).unwrap_or_default();
     assert!(
         checked_in == generated,
-        "{} is stale; regenerate with `FMU_BLESS=1 cargo test -p fmu --test c_header`",
+        "{} is stale; regenerate with `BLESS=1 cargo test -p fmu --test c_header`",
         header.display()
     );
     let names = [

@@ -5,7 +5,7 @@
 //! The C API (`fz_*`) for embedding the engine in C and C++ programs.
 //!
 //! The header `include/fuzzy_dsl.h` is generated from this file by cbindgen
-//! (a test fails when it is stale; `FZ_BLESS=1 cargo test -p fuzzy-capi --test
+//! (a test fails when it is stale; `BLESS=1 cargo test -p fuzzy-capi --test
 //! capi_header` rewrites it).
 //!
 //! Conventions:

@@ -1,5 +1,5 @@
 //! The checked-in C header `include/fuzzy_dsl.h` is what cbindgen generates from
-//! `src/lib.rs` with `cbindgen.toml`. Run with `FZ_BLESS=1` to rewrite it.
+//! `src/lib.rs` with `cbindgen.toml`. Run with `BLESS=1` to rewrite it.
 
 use std::path::Path;
 
@@ -17,7 +17,7 @@ fn header_is_up_to_date() {
     bindings.write(&mut generated);
     let generated = String::from_utf8(generated).expect("utf-8 header");
     let header = crate_dir.join("include/fuzzy_dsl.h");
-    if std::env::var_os("FZ_BLESS").is_some() {
+    if std::env::var_os("BLESS").is_some() {
         std::fs::create_dir_all(header.parent().unwrap()).expect("create include/");
         std::fs::write(&header, &generated).expect("write header");
         return;
@@ -26,7 +26,7 @@ fn header_is_up_to_date() {
     assert!(
         checked_in == generated,
         "{} is stale: it differs from what cbindgen generates from src/lib.rs.\n\
-         Regenerate it with `FZ_BLESS=1 cargo test -p fuzzy-capi --test capi_header`.",
+         Regenerate it with `BLESS=1 cargo test -p fuzzy-capi --test capi_header`.",
         header.display()
     );
     // The generated header really declares the whole API.

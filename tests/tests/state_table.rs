@@ -3,7 +3,7 @@
 //! and against the table documented in `fmu/docs/fmi2-call-states.md`.
 //!
 //! Regenerate the document after an intended change with
-//! `FMIHOST_BLESS=1 cargo test --release -p integration-tests --test state_table`.
+//! `BLESS=1 cargo test --release -p integration-tests --test state_table`.
 
 mod common;
 use common::*;
@@ -293,7 +293,7 @@ fn every_function_answers_each_state_as_fmi2_requires_and_as_documented() {
 
     let text = render(&table);
     let doc = workspace::workspace_root().join("fmu/docs/fmi2-call-states.md");
-    if std::env::var_os("FMIHOST_BLESS").is_some() {
+    if std::env::var_os("BLESS").is_some() {
         std::fs::create_dir_all(doc.parent().unwrap()).unwrap();
         std::fs::write(&doc, &text).unwrap();
     }
@@ -301,7 +301,7 @@ fn every_function_answers_each_state_as_fmi2_requires_and_as_documented() {
     assert!(
         written == text,
         "{} is stale or missing; regenerate it with \
-         `FMIHOST_BLESS=1 cargo test --release -p integration-tests --test state_table`.\n\
+         `BLESS=1 cargo test --release -p integration-tests --test state_table`.\n\
          Measured:\n{text}",
         doc.display()
     );
