@@ -1,7 +1,8 @@
 //! `fcl export-fmu` and `wmr export-fmu`: any valid FCL file as a
 //! FuzzyController FMU.
 
-use crate::{identifier, write_fmu, PackError};
+use crate::archive::{identifier, write_fmu};
+use crate::error::PackError;
 use std::path::Path;
 
 /// Writes `output` as a FuzzyController FMU of the FCL text `text`, read from
