@@ -48,8 +48,8 @@ export PATH="$(pwd)/.venv/bin:$HOME/.cargo/bin:$PATH"
 step fmt cargo fmt --all -- --check
 step clippy cargo clippy --release --workspace --all-targets -- -D warnings
 step build cargo build --release --workspace --all-targets
-step test cargo test --release --workspace -- --skip python:: --skip valgrind::
-step python cargo test --release --workspace --test fmu_python --test export_fmu -- python::
+step test cargo test --release --workspace --no-fail-fast -- --skip python:: --skip valgrind::
+step python cargo test --release --workspace --no-fail-fast --test fmu_python --test export_fmu -- python::
 step valgrind cargo test --release -p integration-tests --test valgrind -- valgrind::
 step run bash -c 'cargo run --release && python3 scripts/check_out.py out && python3 scripts/readme_check.py'
 
