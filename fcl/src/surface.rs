@@ -102,18 +102,6 @@ fn surface(args: &Args) -> Result<(), String> {
             z[j * n + i] = outputs[out];
         }
     }
-    let (zmin, zmax) = z
-        .iter()
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-            (a.min(v), b.max(v))
-        });
-    let frame = Frame {
-        x: xr,
-        y: yr,
-        size: (640.0, 560.0),
-        margin: (60.0, 110.0, 30.0, 45.0),
-    };
     let fixed: Vec<String> = engine
         .input_names()
         .iter()
@@ -126,7 +114,33 @@ fn surface(args: &Args) -> Result<(), String> {
     } else {
         format!("{} ({})", args.output, fixed.join(", "))
     };
-    let mut s = frame.begin(&title, &args.x, &args.y);
+    let svg = draw(args, &title, (xr, yr), n, &z);
+    std::fs::write(&args.out, svg)
+        .map_err(|e| format!("{}: error: cannot write: {e}\n", args.out.display()))
+}
+
+/// The heat map of `z` (`n` × `n` cells over the ranges `xr` × `yr`, row-major
+/// from the bottom) with its colour bar, as an SVG document.
+fn draw(
+    args: &Args,
+    title: &str,
+    (xr, yr): ((f64, f64), (f64, f64)),
+    n: usize,
+    z: &[f64],
+) -> String {
+    let (zmin, zmax) = z
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let frame = Frame {
+        x: xr,
+        y: yr,
+        size: (640.0, 560.0),
+        margin: (60.0, 110.0, 30.0, 45.0),
+    };
+    let mut s = frame.begin(title, &args.x, &args.y);
     let (cw, ch) = ((xr.1 - xr.0) / n as f64, (yr.1 - yr.0) / n as f64);
     let span = if zmax > zmin { zmax - zmin } else { 1.0 };
     for j in 0..n {
@@ -173,8 +187,7 @@ fn surface(args: &Args) -> Result<(), String> {
         escape(&args.output)
     );
     s.push_str("</svg>\n");
-    std::fs::write(&args.out, s)
-        .map_err(|e| format!("{}: error: cannot write: {e}\n", args.out.display()))
+    s
 }
 
 fn fmt_num(v: f64) -> String {

@@ -117,3 +117,46 @@ mod python {
         assert!(!fmu.exists(), "no FMU may be written for invalid FCL");
     }
 }
+
+/// `fcl` copied alone into an empty folder still writes an FMU: the FMI
+/// runtime library is embedded in it.
+#[test]
+fn a_lone_fcl_exports_an_fmu_with_the_embedded_library() {
+    let base = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fcl-standalone");
+    let _ = std::fs::remove_dir_all(&base);
+    let (bin, work) = (base.join("bin"), base.join("work"));
+    std::fs::create_dir_all(&bin).unwrap();
+    std::fs::create_dir_all(&work).unwrap();
+    std::fs::copy(env!("CARGO_BIN_EXE_fcl"), bin.join("fcl")).unwrap();
+    let rules = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../rules/navigation.fcl");
+    std::fs::copy(rules, work.join("navigation.fcl")).unwrap();
+    let out = std::process::Command::new(bin.join("fcl"))
+        .args([
+            "export-fmu",
+            "navigation.fcl",
+            "-o",
+            "Nav.fmu",
+            "--model-name",
+            "Navigation",
+        ])
+        .current_dir(&work)
+        .env_remove("WMR_FMU_LIB")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let listing = std::process::Command::new("unzip")
+        .arg("-l")
+        .arg(work.join("Nav.fmu"))
+        .output()
+        .expect("unzip is installed");
+    let listing = String::from_utf8_lossy(&listing.stdout);
+    assert!(
+        listing.contains("binaries/linux64/Navigation.so"),
+        "{listing}"
+    );
+    assert!(listing.contains("resources/navigation.fcl"), "{listing}");
+}

@@ -28,6 +28,7 @@
 pub mod diag;
 pub mod engine;
 pub mod format;
+pub mod load;
 pub mod model;
 pub mod names;
 pub mod parse;
@@ -37,18 +38,5 @@ pub mod validate;
 
 pub use diag::{Diagnostic, Severity};
 pub use engine::{Engine, EngineOptions};
+pub use load::load;
 pub use model::{FclFile, FunctionBlock};
-
-/// Parses and validates `src`.
-///
-/// On success returns the model and the warnings; on failure returns every error
-/// (and warning) found, so a caller can report them all in one run.
-pub fn load(src: &str) -> Result<(FclFile, Vec<Diagnostic>), Vec<Diagnostic>> {
-    let file = parse::parse(src)?;
-    let diags = validate::validate(&file);
-    if diags.iter().any(Diagnostic::is_error) {
-        Err(diags)
-    } else {
-        Ok((file, diags))
-    }
-}

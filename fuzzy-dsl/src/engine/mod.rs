@@ -184,7 +184,7 @@ impl Engine {
 
     /// Like [`Engine::from_fcl`], with options (block name, resolution).
     pub fn from_fcl_with(src: &str, opts: &EngineOptions) -> Result<Engine, Vec<Diagnostic>> {
-        let (file, _warnings) = crate::load(src)?;
+        let (file, _warnings) = crate::load::load(src)?;
         let fb = match &opts.block {
             Some(name) => file
                 .blocks
