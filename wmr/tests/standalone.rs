@@ -13,9 +13,10 @@ fn empty_dir(name: &str) -> PathBuf {
     d
 }
 
-/// The binary of `wmr` copied alone into an empty folder.
-fn lone_wmr() -> PathBuf {
-    let bin = empty_dir("bin").join("wmr");
+/// The binary of `wmr` copied alone into an empty folder of its own (one per
+/// test: tests run in parallel).
+fn lone_wmr(test: &str) -> PathBuf {
+    let bin = empty_dir(&format!("{test}-bin")).join("wmr");
     std::fs::copy(env!("CARGO_BIN_EXE_wmr"), &bin).unwrap();
     bin
 }
@@ -33,7 +34,7 @@ fn zip_entry(fmu: &Path, name: &str) -> Vec<u8> {
 
 #[test]
 fn a_lone_wmr_packs_six_fmus_with_the_embedded_library() {
-    let wmr = lone_wmr();
+    let wmr = lone_wmr("pack");
     let work = empty_dir("work");
     let out = Command::new(&wmr)
         .args(["pack", "--out", "d"])
@@ -68,7 +69,7 @@ fn a_lone_wmr_packs_six_fmus_with_the_embedded_library() {
 
 #[test]
 fn a_lone_wmr_exports_an_fcl_file_and_names_a_missing_override() {
-    let wmr = lone_wmr();
+    let wmr = lone_wmr("export");
     let work = empty_dir("export");
     let rules = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rules/navigation.fcl");
     std::fs::copy(rules, work.join("nav.fcl")).unwrap();
