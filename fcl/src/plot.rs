@@ -90,7 +90,7 @@ fn extent(var: &Variable) -> (f64, f64) {
     for t in &var.terms {
         match &t.mf {
             Membership::Points(p) | Membership::Singletons(p) | Membership::Discrete(p) => {
-                p.iter().for_each(|&(x, _)| take(x))
+                p.iter().for_each(|&(x, _)| take(x));
             }
             Membership::Gaussian { mean, sigma } => {
                 take(mean - 3.0 * sigma);

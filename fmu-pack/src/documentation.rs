@@ -5,7 +5,11 @@ use fmu::meta::{Causality, ModelInfo, Variable};
 
 /// One table row.
 fn row(v: &Variable) -> String {
-    let start = v.start.as_ref().map(|s| s.xml_text()).unwrap_or_default();
+    let start = v
+        .start
+        .as_ref()
+        .map(fmu::meta::Value::xml_text)
+        .unwrap_or_default();
     let start = if start.len() > 60 {
         format!("{}…", start.chars().take(60).collect::<String>())
     } else {

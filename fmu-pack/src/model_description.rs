@@ -112,7 +112,7 @@ fn scalar_variable(x: &mut XmlOut, index: usize, v: &Variable) {
     }
     x.start("ScalarVariable", &attrs);
     x.newline(3);
-    let start = v.start.as_ref().map(|s| s.xml_text());
+    let start = v.start.as_ref().map(fmu::meta::Value::xml_text);
     let mut ty_attrs = Vec::new();
     if let Some(s) = &start {
         ty_attrs.push(("start", s.as_str()));

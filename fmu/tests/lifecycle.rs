@@ -47,7 +47,7 @@ fn real(i: &mut Instance, name: &str) -> f64 {
     let mut out = f64::NAN;
     let r = i.get("fmi2GetReal", VarType::Real, &[v], |_, x| {
         if let Value::Real(x) = x {
-            out = *x
+            out = *x;
         }
     });
     assert_eq!(r.unwrap(), Fmi2Status::Ok);

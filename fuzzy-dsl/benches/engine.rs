@@ -52,7 +52,7 @@ fn bench_engine(c: &mut Criterion, group: &str, name: &str, src: &str, opts: &En
             engine.evaluate(black_box(&data[i & 1023]), &mut out);
             i = i.wrapping_add(1);
             black_box(&out);
-        })
+        });
     });
     g.finish();
 }

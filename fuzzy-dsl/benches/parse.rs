@@ -214,10 +214,10 @@ fn bench(c: &mut Criterion) {
         g.throughput(Throughput::Bytes(src.len() as u64));
         g.sample_size(20);
         g.bench_function("parse", |b| {
-            b.iter_with_large_drop(|| fuzzy_dsl::parse::parse(black_box(&src)))
+            b.iter_with_large_drop(|| fuzzy_dsl::parse::parse(black_box(&src)));
         });
         g.bench_function("parse_and_validate", |b| {
-            b.iter_with_large_drop(|| fuzzy_dsl::load(black_box(&src)))
+            b.iter_with_large_drop(|| fuzzy_dsl::load(black_box(&src)));
         });
         g.finish();
     }
@@ -234,7 +234,7 @@ fn bench_cpu(c: &mut Criterion<cpu::CpuTime>) {
     g.throughput(Throughput::Bytes(src.len() as u64));
     g.sample_size(20);
     g.bench_function("parse", |b| {
-        b.iter_with_large_drop(|| fuzzy_dsl::parse::parse(black_box(&src)))
+        b.iter_with_large_drop(|| fuzzy_dsl::parse::parse(black_box(&src)));
     });
     g.finish();
 }

@@ -93,7 +93,7 @@ fn check(name: &str, engine: &mut Engine, rows: usize) {
     // the first evaluation must not allocate.
     let before = allocations();
     for _ in 0..rows {
-        for x in inputs.iter_mut() {
+        for x in &mut inputs {
             *x = rng.next() * 12.0 - 1.0;
         }
         engine.evaluate(&inputs, &mut outputs);

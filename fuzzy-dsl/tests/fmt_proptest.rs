@@ -449,7 +449,7 @@ fn rule(vars: Vec<String>, targets: Vec<String>) -> BoxedStrategy<Rule> {
                 None
             } else {
                 let last = conclusions.last_mut().unwrap().weight.take();
-                for c in conclusions.iter_mut() {
+                for c in &mut conclusions {
                     c.weight = None;
                 }
                 last.or(rule_weight)

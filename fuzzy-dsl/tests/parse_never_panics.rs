@@ -15,7 +15,10 @@ fn check(src: &str) {
             let _ = fuzzy_dsl::diag::render_all(&warnings, src, "p.fcl");
         }
         Err(diags) => {
-            assert!(diags.iter().any(|d| d.is_error()), "Err without an error");
+            assert!(
+                diags.iter().any(fuzzy_dsl::Diagnostic::is_error),
+                "Err without an error"
+            );
             for d in &diags {
                 assert!(
                     d.span.start <= d.span.end && d.span.end <= src.len(),

@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
                     i = (i + 1) & 255;
                     sensors.measure(map, &[], &poses[i], &mut out);
                     black_box(out[1])
-                })
+                });
             });
         }
     }

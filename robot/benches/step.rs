@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion) {
             state.clone_from(&states[i]);
             robot.step(&mut state, &map, &[], target, 0.01, &mut sig);
             black_box(state.pose.x)
-        })
+        });
     });
     let mut nav = FuzzyNavigator::from_fcl(NAVIGATION_FCL, "navigation.fcl").expect("rules");
     let mut j = 0;
@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             j = (j + 1) % inputs.len();
             black_box(nav.command(&inputs[j]))
-        })
+        });
     });
     let mut s = scenario.clone();
     s.dt = 0.01;
@@ -67,7 +67,7 @@ fn bench(c: &mut Criterion) {
                 sim.step();
             }
             black_box(sim.robots[0].state.pose.x)
-        })
+        });
     });
     group.finish();
 }

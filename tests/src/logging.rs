@@ -49,7 +49,9 @@ impl LogSink {
     }
 
     fn lock(&self) -> MutexGuard<'_, Vec<LogMessage>> {
-        self.messages.lock().unwrap_or_else(|e| e.into_inner())
+        self.messages
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 
     /// Everything recorded so far.
@@ -71,12 +73,19 @@ static ORPHANS: Mutex<Vec<LogMessage>> = Mutex::new(Vec::new());
 
 /// Messages logged with a NULL component environment, across all instances.
 pub fn orphan_messages() -> Vec<LogMessage> {
-    ORPHANS.lock().unwrap_or_else(|e| e.into_inner()).clone()
+    ORPHANS
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .clone()
 }
 
 /// Removes and returns the messages logged with a NULL component environment.
 pub fn take_orphan_messages() -> Vec<LogMessage> {
-    std::mem::take(&mut *ORPHANS.lock().unwrap_or_else(|e| e.into_inner()))
+    std::mem::take(
+        &mut *ORPHANS
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner),
+    )
 }
 
 type Recorder = extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
@@ -124,7 +133,7 @@ extern "C" fn record_message(
         if env.is_null() {
             ORPHANS
                 .lock()
-                .unwrap_or_else(|e| e.into_inner())
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
                 .push(entry);
         } else {
             // SAFETY: a non-NULL environment is always the `Arc<LogSink>` pointer this host
@@ -202,7 +211,7 @@ mod tests {
                 7 as c_int,
                 arg.as_ptr(),
                 1.5f64,
-            )
+            );
         };
         let got = sink.messages();
         assert_eq!(got.len(), 1);
@@ -228,7 +237,7 @@ mod tests {
                 std::ptr::null(),
                 fmt.as_ptr(),
                 arg.as_ptr(),
-            )
+            );
         };
         let got = sink.take();
         assert_eq!(got[0].message, format!("{long}!"));

@@ -159,12 +159,12 @@ mod tests {
     fn callback_struct_has_the_c_layout() {
         // Five pointer-sized fields, in the standard's order.
         assert_eq!(
-            std::mem::size_of::<CallbackFunctions>(),
-            5 * std::mem::size_of::<*const c_void>()
+            size_of::<CallbackFunctions>(),
+            5 * size_of::<*const c_void>()
         );
         assert_eq!(
             std::mem::offset_of!(CallbackFunctions, component_environment),
-            4 * std::mem::size_of::<*const c_void>()
+            4 * size_of::<*const c_void>()
         );
     }
 }

@@ -167,7 +167,9 @@ pub fn unpack_fresh(model: &str, tag: &str) -> UnpackedFmu {
 pub fn loaded(model: &str) -> Arc<LoadedFmu> {
     static CACHE: OnceLock<Mutex<HashMap<String, Arc<LoadedFmu>>>> = OnceLock::new();
     let cache = CACHE.get_or_init(Default::default);
-    let mut map = cache.lock().unwrap_or_else(|e| e.into_inner());
+    let mut map = cache
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     if let Some(fmu) = map.get(model) {
         return Arc::clone(fmu);
     }

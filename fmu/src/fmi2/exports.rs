@@ -381,7 +381,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: handle contract.
-    unsafe { with_instance(c, "fmi2Terminate", |i| i.terminate()) }
+    unsafe { with_instance(c, "fmi2Terminate", Instance::terminate) }
 }
 
 /// `fmi2Reset`.
@@ -391,7 +391,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: handle contract.
-    unsafe { with_instance(c, "fmi2Reset", |i| i.reset()) }
+    unsafe { with_instance(c, "fmi2Reset", Instance::reset) }
 }
 
 /// Shared body of the four typed getters.

@@ -108,7 +108,7 @@ pub static SLOT: [RobotParam; 2] = [
         |s| s.follower.as_ref().map_or(0.0, |f| f.offset.distance_cm),
         |s, d| {
             if let Some(f) = s.follower.as_mut() {
-                f.offset.distance_cm = d
+                f.offset.distance_cm = d;
             }
         },
     ),
@@ -119,7 +119,7 @@ pub static SLOT: [RobotParam; 2] = [
         |s| s.follower.as_ref().map_or(0.0, |f| f.offset.bearing_rad),
         |s, b| {
             if let Some(f) = s.follower.as_mut() {
-                f.offset.bearing_rad = b
+                f.offset.bearing_rad = b;
             }
         },
     ),

@@ -141,7 +141,7 @@ pub fn from_resources(dir: &Path) -> Result<(ModelInfo, Engine), FclError> {
         source,
     })?;
     let mut fcl: Vec<_> = entries
-        .filter_map(|e| e.ok())
+        .filter_map(Result::ok)
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("fcl")))
         .collect();

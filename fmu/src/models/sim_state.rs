@@ -41,7 +41,10 @@ pub fn save_sim(sim: &Simulation) -> SimSnap {
                 stats: r.stats.clone(),
                 signals: r.signals.clone(),
                 target: r.target,
-                follower: r.follower.as_ref().map(|f| f.memory()),
+                follower: r
+                    .follower
+                    .as_ref()
+                    .map(robot::control::formation::Follower::memory),
             })
             .collect(),
     }

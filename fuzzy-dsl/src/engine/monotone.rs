@@ -60,7 +60,7 @@ pub(crate) fn monotone_points(mf: &Mf, lo: f64, hi: f64) -> Option<Vec<f64>> {
         | Membership::Constant(_)
         | Membership::Singletons(_) => return None,
         Membership::SigmoidDifference { .. } | Membership::SigmoidProduct { .. } => {
-            numeric_extrema(mf, lo, hi, &mut pts)
+            numeric_extrema(mf, lo, hi, &mut pts);
         }
         Membership::GaussianProduct {
             mean_a: ma,

@@ -233,7 +233,7 @@ impl<'a> Assembler<'a> {
                 }
             }
             Stmt::EndVar(span) => {
-                self.close(span, "END_VAR", matches!(self.section, Section::Var(..)))
+                self.close(span, "END_VAR", matches!(self.section, Section::Var(..)));
             }
             Stmt::EndFuzzify(span) => self.close(
                 span,
@@ -431,7 +431,7 @@ impl<'a> Assembler<'a> {
                 let fb = self.fb.as_mut().expect("open");
                 match section {
                     Section::Fuzzify(i, _) | Section::Defuzzify(i, _) => {
-                        fb.variables[i].enabled = on
+                        fb.variables[i].enabled = on;
                     }
                     Section::Rules(i, _) => fb.rule_blocks[i].enabled = on,
                     _ => {}

@@ -133,7 +133,7 @@ fn chunked(src: &str, trivia: &Trivia, asm: &mut Assembler, diags: &mut Vec<Diag
         match FclParser::parse(Rule::statements, &src[pos..end]) {
             Ok(mut pairs) => {
                 let mut lower = Lower::new(pos);
-                let stmts = pairs.next().map(|p| p.into_inner());
+                let stmts = pairs.next().map(pest::iterators::Pair::into_inner);
                 let mut resumed = None;
                 for st in stmts.into_iter().flatten() {
                     let is_decl = st

@@ -224,7 +224,7 @@ fn misplaced_word(site: &Site, tok: &str, positives: &[R], cx: &Context) -> Opti
 /// `unknown keyword` when the word found is close to one of them.
 fn expected_instead(site: &Site, positives: &[R], cx: &Context) -> Diagnostic {
     let (src, prev) = (site.src, site.prev);
-    let prev_upper = prev.map(|p| p.to_ascii_uppercase());
+    let prev_upper = prev.map(str::to_ascii_uppercase);
     let prev_kw = prev_upper.as_deref().unwrap_or("");
     let (keywords, phrases) = expected_words(positives, prev, prev_kw, cx);
 
@@ -242,7 +242,7 @@ fn expected_instead(site: &Site, positives: &[R], cx: &Context) -> Diagnostic {
     }
 
     let mut all: Vec<String> = phrases;
-    all.extend(keywords.iter().map(|k| k.to_string()));
+    all.extend(keywords.iter().map(ToString::to_string));
     let expected = join_or(&all);
     let found_text = match site.found {
         Some(t) => format!("`{t}`"),

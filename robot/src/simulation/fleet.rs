@@ -50,13 +50,13 @@ impl RobotStats {
 pub fn trace_columns(n_rays: usize) -> Vec<String> {
     let mut c: Vec<String> = ["t", "x", "y", "theta_rad"]
         .iter()
-        .map(|s| s.to_string())
+        .map(ToString::to_string)
         .collect();
     c.extend((1..=n_rays).map(|i| format!("e{i}")));
     c.extend(
         ["delta_d", "delta_theta_rad", "v_l", "v_r"]
             .iter()
-            .map(|s| s.to_string()),
+            .map(ToString::to_string),
     );
     c.extend((1..=n_rays).map(|i| format!("m{i}")));
     c

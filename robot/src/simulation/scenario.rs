@@ -246,13 +246,13 @@ fn visit_table(
     span: &Range<usize>,
     best: &mut Option<(usize, String)>,
 ) {
-    for (k, item) in t.iter() {
+    for (k, item) in t {
         let path = if prefix.is_empty() {
             k.to_string()
         } else {
             format!("{prefix}.{k}")
         };
-        let key_span = t.key(k).and_then(|key| key.span());
+        let key_span = t.key(k).and_then(toml_edit::Key::span);
         match item {
             toml_edit::Item::Table(sub) => {
                 consider(
@@ -302,9 +302,9 @@ fn visit_value(
             }
         }
         toml_edit::Value::InlineTable(t) => {
-            for (k, e) in t.iter() {
+            for (k, e) in t {
                 let p = format!("{path}.{k}");
-                let key_span = t.key(k).and_then(|key| key.span());
+                let key_span = t.key(k).and_then(toml_edit::Key::span);
                 consider(p.clone(), depth + 1, join(key_span, e.span()), span, best);
                 visit_value(e, &p, depth + 1, span, best);
             }

@@ -70,7 +70,7 @@ pub(crate) fn term_span(terms: &[Mf]) -> Option<(f64, f64)> {
         }
         match t.shape {
             Membership::Gaussian { mean, sigma } => {
-                xs.extend([mean - 4.0 * sigma, mean + 4.0 * sigma])
+                xs.extend([mean - 4.0 * sigma, mean + 4.0 * sigma]);
             }
             Membership::GaussianProduct {
                 mean_a,

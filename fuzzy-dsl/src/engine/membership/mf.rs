@@ -308,13 +308,13 @@ impl Mf {
             Membership::Gaussian { mean, .. } => out.push(mean),
             Membership::GaussianProduct { mean_a, mean_b, .. } => out.extend([mean_a, mean_b]),
             Membership::Cosine { center, width } => {
-                out.extend([center - 0.5 * width, center, center + 0.5 * width])
+                out.extend([center - 0.5 * width, center, center + 0.5 * width]);
             }
             Membership::SShape { start, end } | Membership::ZShape { start, end } => {
-                out.extend([start, 0.5 * (start + end), end])
+                out.extend([start, 0.5 * (start + end), end]);
             }
             Membership::PiShape { a, b, c, d } => {
-                out.extend([a, 0.5 * (a + b), b, c, 0.5 * (c + d), d])
+                out.extend([a, 0.5 * (a + b), b, c, 0.5 * (c + d), d]);
             }
             Membership::Concave { end, .. } => out.push(end),
             Membership::Spike { center, .. } => out.push(center),
