@@ -81,6 +81,8 @@ fn benches(c: &mut Criterion) {
     }
 }
 
+// criterion_group! generates an undocumented `pub fn` per group.
+#[allow(missing_docs)]
 criterion_group! {
     name = engine;
     config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(3));

@@ -239,7 +239,11 @@ fn bench_cpu(c: &mut Criterion<cpu::CpuTime>) {
     g.finish();
 }
 
+// criterion_group! generates an undocumented `pub fn` per group.
+#[allow(missing_docs)]
 criterion_group!(benches, bench);
+// criterion_group! generates an undocumented `pub fn` per group.
+#[allow(missing_docs)]
 criterion_group! {
     name = cpu_benches;
     config = Criterion::default().with_measurement(cpu::CpuTime);

@@ -300,54 +300,148 @@ pub enum Membership {
     /// jFuzzyLogic `SINGLETONS (x, μ) …`: several weighted singletons.
     Singletons(Vec<(f64, f64)>),
     /// Triangle `a ≤ b ≤ c`.
-    Triangle { a: f64, b: f64, c: f64 },
+    Triangle {
+        /// Left foot (μ = 0).
+        a: f64,
+        /// Peak (μ = 1).
+        b: f64,
+        /// Right foot (μ = 0).
+        c: f64,
+    },
     /// Trapezoid `a ≤ b ≤ c ≤ d`.
-    Trapezoid { a: f64, b: f64, c: f64, d: f64 },
+    Trapezoid {
+        /// Left foot (μ = 0).
+        a: f64,
+        /// Start of the plateau (μ = 1).
+        b: f64,
+        /// End of the plateau (μ = 1).
+        c: f64,
+        /// Right foot (μ = 0).
+        d: f64,
+    },
     /// 1 on `[start, end]`, 0 elsewhere.
-    Rectangle { start: f64, end: f64 },
+    Rectangle {
+        /// Left edge of the interval where μ = 1.
+        start: f64,
+        /// Right edge of the interval where μ = 1.
+        end: f64,
+    },
     /// exp(−(x − mean)² / (2σ²)).
-    Gaussian { mean: f64, sigma: f64 },
+    Gaussian {
+        /// Centre, where μ = 1.
+        mean: f64,
+        /// Standard deviation σ (the width).
+        sigma: f64,
+    },
     /// Left half of one Gaussian, 1 in between, right half of another.
     GaussianProduct {
+        /// Centre of the left Gaussian; μ = 1 from here up to `mean_b`.
         mean_a: f64,
+        /// σ of the left Gaussian (used below `mean_a`).
         sigma_a: f64,
+        /// Centre of the right Gaussian, end of the μ = 1 span.
         mean_b: f64,
+        /// σ of the right Gaussian (used above `mean_b`).
         sigma_b: f64,
     },
     /// Generalized bell 1 / (1 + |(x − c)/w|^(2s)).
-    Bell { center: f64, width: f64, slope: f64 },
+    Bell {
+        /// Centre `c`, where μ = 1.
+        center: f64,
+        /// Half-width `w`: μ = ½ at `c ± w`.
+        width: f64,
+        /// Exponent `s`: larger is steeper sides.
+        slope: f64,
+    },
     /// Raised cosine of the given width around `center`.
-    Cosine { center: f64, width: f64 },
+    Cosine {
+        /// Centre, where μ = 1.
+        center: f64,
+        /// Full support width: μ = 0 outside `center ± width/2`.
+        width: f64,
+    },
     /// Linear ramp from 0 at `start` to 1 at `end` (either direction).
-    Ramp { start: f64, end: f64 },
+    Ramp {
+        /// Where μ = 0 (and stays 0 on this side).
+        start: f64,
+        /// Where μ reaches 1 (and stays 1 beyond).
+        end: f64,
+    },
     /// 1 / (1 + exp(−slope (x − inflection))).
-    Sigmoid { inflection: f64, slope: f64 },
+    Sigmoid {
+        /// Point where μ = ½.
+        inflection: f64,
+        /// Steepness; negative makes a falling sigmoid.
+        slope: f64,
+    },
     /// |sig(left, rising) − sig(right, falling)|.
     SigmoidDifference {
+        /// Inflection point of the first sigmoid.
         left: f64,
+        /// Slope of the first sigmoid.
         rising: f64,
+        /// Slope of the second sigmoid.
         falling: f64,
+        /// Inflection point of the second sigmoid.
         right: f64,
     },
     /// sig(left, rising) · sig(right, falling).
     SigmoidProduct {
+        /// Inflection point of the first sigmoid.
         left: f64,
+        /// Slope of the first sigmoid.
         rising: f64,
+        /// Slope of the second sigmoid.
         falling: f64,
+        /// Inflection point of the second sigmoid.
         right: f64,
     },
     /// Spline S-curve from 0 at `start` to 1 at `end`.
-    SShape { start: f64, end: f64 },
+    SShape {
+        /// Where the curve leaves 0.
+        start: f64,
+        /// Where the curve reaches 1.
+        end: f64,
+    },
     /// Spline Z-curve from 1 at `start` to 0 at `end`.
-    ZShape { start: f64, end: f64 },
+    ZShape {
+        /// Where the curve leaves 1.
+        start: f64,
+        /// Where the curve reaches 0.
+        end: f64,
+    },
     /// S-shape rising on `[a, b]`, Z-shape falling on `[c, d]`.
-    PiShape { a: f64, b: f64, c: f64, d: f64 },
+    PiShape {
+        /// Start of the rise (μ = 0).
+        a: f64,
+        /// End of the rise (μ = 1).
+        b: f64,
+        /// Start of the fall (μ = 1).
+        c: f64,
+        /// End of the fall (μ = 0).
+        d: f64,
+    },
     /// fuzzylite Concave.
-    Concave { inflection: f64, end: f64 },
+    Concave {
+        /// Point where μ = ½.
+        inflection: f64,
+        /// Point where μ reaches 1 (and stays 1 beyond).
+        end: f64,
+    },
     /// fuzzylite Spike: exp(−|10 (x − center) / width|).
-    Spike { center: f64, width: f64 },
+    Spike {
+        /// Peak, where μ = 1.
+        center: f64,
+        /// Width; μ decays by e⁻¹⁰ over `width` from the peak.
+        width: f64,
+    },
     /// fuzzylite Binary: 1 on the side of `start` given by the sign of `direction`.
-    Binary { start: f64, direction: f64 },
+    Binary {
+        /// Threshold where μ switches between 0 and 1.
+        start: f64,
+        /// Any value above `start` means μ = 1 for x ≥ start; below means x ≤ start.
+        direction: f64,
+    },
     /// fuzzylite Discrete `x1 y1 x2 y2 …` (linear interpolation, flat beyond the ends).
     Discrete(Vec<(f64, f64)>),
     /// Sugeno constant output.
@@ -356,7 +450,12 @@ pub enum Membership {
     Linear(Vec<f64>),
     /// An arithmetic expression over input variables (jFuzzyLogic `FUNCTION`,
     /// fuzzylite `Function`). `text` is the expression as written.
-    Function { text: String, expr: FnExpr },
+    Function {
+        /// The expression's source text, as written.
+        text: String,
+        /// The parsed expression.
+        expr: FnExpr,
+    },
 }
 
 /// An arithmetic expression in a `FUNCTION` term.

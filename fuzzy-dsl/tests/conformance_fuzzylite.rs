@@ -720,11 +720,7 @@ fn check_all(title: &str, check: impl Fn(&Reference) -> Vec<Comparison>) {
                 let msg = panic
                     .downcast_ref::<String>()
                     .cloned()
-                    .or_else(|| {
-                        panic
-                            .downcast_ref::<&str>()
-                            .map(std::string::ToString::to_string)
-                    })
+                    .or_else(|| panic.downcast_ref::<&str>().map(ToString::to_string))
                     .unwrap_or_default();
                 let _ = writeln!(report, "  {key:<42} PANIC");
                 let _ = writeln!(details, "{key}: {msg}");

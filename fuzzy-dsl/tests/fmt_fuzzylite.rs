@@ -510,7 +510,7 @@ fn compare_rewrites_with_our_engine(test: &str, files: &[PathBuf]) -> Vec<PathBu
                     lo + (hi - lo) * rng.next()
                 })
                 .collect();
-            let line: Vec<String> = row.iter().map(std::string::ToString::to_string).collect();
+            let line: Vec<String> = row.iter().map(ToString::to_string).collect();
             table.push_str(&line.join(" "));
             table.push('\n');
             rows.push(row);

@@ -162,7 +162,7 @@ fn the_table_covers_exactly_the_64_files() {
     on_disk.sort();
     let mut listed: Vec<String> = ACCEPTED
         .iter()
-        .map(std::string::ToString::to_string)
+        .map(ToString::to_string)
         .chain(REJECTED.iter().map(|r| r.0.to_string()))
         .collect();
     listed.sort();

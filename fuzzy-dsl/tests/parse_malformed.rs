@@ -34,12 +34,9 @@ fn malformed_files_report_exactly_the_expected_errors() {
             .filter_map(|l| l.strip_prefix("// expect: "))
             .collect();
         assert!(!expected.is_empty(), "{name}: no `// expect:` line");
-        let diags = match fuzzy_dsl::load(&src) {
-            Ok(_) => {
-                failures.push(format!("{name}: accepted, expected {expected:?}"));
-                continue;
-            }
-            Err(d) => d,
+        let Err(diags) = fuzzy_dsl::load(&src) else {
+            failures.push(format!("{name}: accepted, expected {expected:?}"));
+            continue;
         };
         // Rendering works on every diagnostic (and never panics).
         let text = fuzzy_dsl::diag::render_all(&diags, &src, &name);

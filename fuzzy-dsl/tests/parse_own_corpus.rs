@@ -25,7 +25,7 @@ fn mf(fb: &FunctionBlock, var: &str, term: &str) -> Membership {
 fn the_table_covers_exactly_the_files_on_disk() {
     let mut listed: Vec<String> = ACCEPTED
         .iter()
-        .map(std::string::ToString::to_string)
+        .map(ToString::to_string)
         .chain(REJECTED.iter().map(|r| r.0.to_string()))
         .collect();
     listed.sort();

@@ -72,5 +72,7 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
+// criterion_group! generates an undocumented `pub fn` per group.
+#[allow(missing_docs)]
 criterion_group!(benches, bench);
 criterion_main!(benches);

@@ -93,19 +93,14 @@ mod tests {
             formation: None,
         };
         let v: serde_json::Value = serde_json::to_value(&m).unwrap();
-        let keys: Vec<&str> = v
-            .as_object()
-            .unwrap()
-            .keys()
-            .map(std::string::String::as_str)
-            .collect();
+        let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
         let mut want = vec!["formation_rms_cm", "name", "reached", "robots", "time_s"];
         want.sort();
         let mut got = keys.clone();
         got.sort();
         assert_eq!(got, want);
         let r = v["robots"][0].as_object().unwrap();
-        let mut rk: Vec<&str> = r.keys().map(std::string::String::as_str).collect();
+        let mut rk: Vec<&str> = r.keys().map(String::as_str).collect();
         rk.sort();
         assert_eq!(
             rk,

@@ -86,9 +86,8 @@ fn lower_rule(r: &Rule, vars: &Lowered<'_>, b: &mut CBlock) -> Result<CRule, Eng
     check_depth(&b.ops[o0 as usize..o1 as usize])?;
     let c0 = b.concl.len() as u32;
     for c in &r.conclusions {
-        let k = match vars.names.lookup(&c.var) {
-            Some(VarRef::Out(k)) => k,
-            _ => unreachable!("checked while counting conclusions"),
+        let Some(VarRef::Out(k)) = vars.names.lookup(&c.var) else {
+            unreachable!("checked while counting conclusions")
         };
         let term = vars.names.outs[k]
             .terms
