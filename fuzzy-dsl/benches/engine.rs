@@ -8,7 +8,7 @@
 //! Inputs are 1,024 fixed pseudo-random rows inside each input's RANGE, cycled.
 //! Run: `cargo bench -p fuzzy-dsl --bench engine`.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_main, BenchmarkId, Criterion, Throughput};
 use fuzzy_dsl::{Engine, EngineOptions};
 use std::hint::black_box;
 
@@ -81,11 +81,14 @@ fn benches(c: &mut Criterion) {
     }
 }
 
-// criterion_group! generates an undocumented `pub fn` per group.
-#[allow(missing_docs)]
-criterion_group! {
-    name = engine;
-    config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(3));
-    targets = benches
+// A private module: criterion_group! makes `pub fn`s without docs, which
+// missing_docs would flag at the crate root.
+mod groups {
+    use super::Criterion;
+    criterion::criterion_group! {
+        name = engine;
+        config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(3));
+        targets = super::benches
+    }
 }
-criterion_main!(engine);
+criterion_main!(groups::engine);

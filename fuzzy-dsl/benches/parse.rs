@@ -9,7 +9,7 @@
 //! builds on a busy machine, save a baseline with the first (`-- --save-baseline
 //! before`) and run the second with `-- --baseline before`.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{black_box, criterion_main, Criterion, Throughput};
 use std::fmt::Write as _;
 
 const INPUTS: usize = 6;
@@ -239,14 +239,15 @@ fn bench_cpu(c: &mut Criterion<cpu::CpuTime>) {
     g.finish();
 }
 
-// criterion_group! generates an undocumented `pub fn` per group.
-#[allow(missing_docs)]
-criterion_group!(benches, bench);
-// criterion_group! generates an undocumented `pub fn` per group.
-#[allow(missing_docs)]
-criterion_group! {
-    name = cpu_benches;
-    config = Criterion::default().with_measurement(cpu::CpuTime);
-    targets = bench_cpu
+// A private module: criterion_group! makes `pub fn`s without docs, which
+// missing_docs would flag at the crate root.
+mod groups {
+    use super::{cpu, Criterion};
+    criterion::criterion_group!(benches, super::bench);
+    criterion::criterion_group! {
+        name = cpu_benches;
+        config = Criterion::default().with_measurement(cpu::CpuTime);
+        targets = super::bench_cpu
+    }
 }
-criterion_main!(benches, cpu_benches);
+criterion_main!(groups::benches, groups::cpu_benches);

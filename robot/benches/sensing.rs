@@ -3,7 +3,7 @@
 //! `cargo bench -p robot --bench sensing` prints ns per three-ray reading for each
 //! N and index; the crossover sets `obstacles::GRID_THRESHOLD`.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{black_box, criterion_main, BenchmarkId, Criterion};
 use robot::blocks::kinematics::Pose;
 use robot::blocks::sensors::SensorSet;
 use robot::rng::SplitMix64;
@@ -60,7 +60,9 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-// criterion_group! generates an undocumented `pub fn` per group.
-#[allow(missing_docs)]
-criterion_group!(benches, bench);
-criterion_main!(benches);
+// A private module: criterion_group! makes `pub fn`s without docs, which
+// missing_docs would flag at the crate root.
+mod groups {
+    criterion::criterion_group!(benches, super::bench);
+}
+criterion_main!(groups::benches);

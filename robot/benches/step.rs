@@ -6,7 +6,7 @@
 //! * `fig15_600s_dt0.01`: 60,000 simulation steps (600 s at dt = 0.01 s) with the
 //!   arrival stop disabled; 600 s divided by this time is the real-time factor.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{black_box, criterion_main, Criterion};
 use robot::control::fuzzy::{FuzzyNavigator, NAVIGATION_FCL};
 use robot::control::reactive::NavInput;
 use robot::simulation::scenario::Scenario;
@@ -72,7 +72,9 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-// criterion_group! generates an undocumented `pub fn` per group.
-#[allow(missing_docs)]
-criterion_group!(benches, bench);
-criterion_main!(benches);
+// A private module: criterion_group! makes `pub fn`s without docs, which
+// missing_docs would flag at the crate root.
+mod groups {
+    criterion::criterion_group!(benches, super::bench);
+}
+criterion_main!(groups::benches);
