@@ -3,7 +3,7 @@
 //! `cargo bench -p robot --bench sensing` prints ns per three-ray reading for each
 //! N and index; the crossover sets `obstacles::GRID_THRESHOLD`.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{black_box, criterion_main, BenchmarkId, Criterion};
 use robot::blocks::kinematics::Pose;
 use robot::blocks::sensors::SensorSet;
 use robot::rng::SplitMix64;
@@ -53,12 +53,16 @@ fn bench(c: &mut Criterion) {
                     i = (i + 1) & 255;
                     sensors.measure(map, &[], &poses[i], &mut out);
                     black_box(out[1])
-                })
+                });
             });
         }
     }
     group.finish();
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+// A private module: criterion_group! makes `pub fn`s without docs, which
+// missing_docs would flag at the crate root.
+mod groups {
+    criterion::criterion_group!(benches, super::bench);
+}
+criterion_main!(groups::benches);

@@ -6,7 +6,7 @@
 //! * `fig15_600s_dt0.01`: 60,000 simulation steps (600 s at dt = 0.01 s) with the
 //!   arrival stop disabled; 600 s divided by this time is the real-time factor.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{black_box, criterion_main, Criterion};
 use robot::control::fuzzy::{FuzzyNavigator, NAVIGATION_FCL};
 use robot::control::reactive::NavInput;
 use robot::simulation::scenario::Scenario;
@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion) {
             state.clone_from(&states[i]);
             robot.step(&mut state, &map, &[], target, 0.01, &mut sig);
             black_box(state.pose.x)
-        })
+        });
     });
     let mut nav = FuzzyNavigator::from_fcl(NAVIGATION_FCL, "navigation.fcl").expect("rules");
     let mut j = 0;
@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             j = (j + 1) % inputs.len();
             black_box(nav.command(&inputs[j]))
-        })
+        });
     });
     let mut s = scenario.clone();
     s.dt = 0.01;
@@ -67,10 +67,14 @@ fn bench(c: &mut Criterion) {
                 sim.step();
             }
             black_box(sim.robots[0].state.pose.x)
-        })
+        });
     });
     group.finish();
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+// A private module: criterion_group! makes `pub fn`s without docs, which
+// missing_docs would flag at the crate root.
+mod groups {
+    criterion::criterion_group!(benches, super::bench);
+}
+criterion_main!(groups::benches);
