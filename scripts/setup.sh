@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs what the tests need on a clean Debian machine with Rust, gcc and Python 3.11:
-# the fuzzylite reference engine, valgrind, and a Python venv with fmpy and fmutool.
+# the fuzzylite reference engine, valgrind, unzip, and a Python venv with fmpy and fmutool.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
 command -v fuzzylite >/dev/null 2>&1 || need_apt+=(fuzzylite)
 command -v valgrind >/dev/null 2>&1 || need_apt+=(valgrind)
+command -v unzip >/dev/null 2>&1 || need_apt+=(unzip)
 if [ ${#need_apt[@]} -gt 0 ]; then
   SUDO=""
   [ "$(id -u)" -ne 0 ] && SUDO="sudo"
