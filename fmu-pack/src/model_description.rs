@@ -120,6 +120,14 @@ fn scalar_variable(x: &mut XmlOut, index: usize, v: &Variable) {
     if let (VarType::Real, Some(u)) = (v.ty, &v.unit) {
         ty_attrs.push(("unit", u.as_str()));
     }
+    let bounds = [("min", v.min), ("max", v.max)].map(|(k, b)| (k, b.map(|b| v.bound_text(b))));
+    if matches!(v.ty, VarType::Real | VarType::Integer) {
+        for (k, b) in &bounds {
+            if let Some(b) = b {
+                ty_attrs.push((k, b.as_str()));
+            }
+        }
+    }
     x.empty(v.ty.xml_name(), &ty_attrs);
     x.newline(2);
     x.end("ScalarVariable");

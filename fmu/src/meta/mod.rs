@@ -11,5 +11,5 @@ pub mod variable;
 
 pub use info::{DefaultExperiment, MetaError, ModelInfo, ModelKind, UNITS};
 pub use table::{resolve, write_outputs, Get, Start, VarDecl};
-pub use types::{format_real, Causality, Initial, Value, VarType, Variability, Vr};
+pub use types::{format_real, Causality, Initial, TextFormat, Value, VarType, Variability, Vr};
 pub use variable::Variable;

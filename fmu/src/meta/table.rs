@@ -9,7 +9,7 @@
 //!
 //! A new output is one line: name, type (by its getter), unit, description.
 
-use super::types::{Causality, Value, VarType, Variability, Vr};
+use super::types::{Causality, TextFormat, Value, VarType, Variability, Vr};
 use super::variable::Variable;
 use crate::values::Values;
 
@@ -75,6 +75,12 @@ pub struct VarDecl<S> {
     pub depends_on: &'static [Vr],
     /// For outputs: the getter.
     pub get: Get<S>,
+    /// Smallest allowed value (Real and Integer).
+    pub min: Option<f64>,
+    /// Largest allowed value (Real and Integer).
+    pub max: Option<f64>,
+    /// For Strings: the form the text must have.
+    pub format: Option<TextFormat>,
 }
 
 impl<S> VarDecl<S> {
@@ -96,6 +102,9 @@ impl<S> VarDecl<S> {
             description: "",
             depends_on: &[],
             get,
+            min: None,
+            max: None,
+            format: None,
         }
     }
 
@@ -192,6 +201,20 @@ impl<S> VarDecl<S> {
         self
     }
 
+    /// Sets the allowed range `min ..= max` (Real and Integer variables):
+    /// `min`/`max` in the XML, and `fmi2Set*` refuses values outside it.
+    pub const fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    /// Sets the form a String variable's text must have (checked by `fmi2SetString`).
+    pub const fn format(mut self, format: TextFormat) -> Self {
+        self.format = Some(format);
+        self
+    }
+
     /// The resolved variable at value reference `vr`, named `name`.
     pub fn variable(&self, vr: Vr, name: String, description: String) -> Variable {
         let initial = self.causality.default_initial();
@@ -206,6 +229,9 @@ impl<S> VarDecl<S> {
             unit: self.unit.map(str::to_string),
             description,
             depends_on: self.depends_on.to_vec(),
+            min: self.min,
+            max: self.max,
+            format: self.format,
         }
     }
 }

@@ -133,6 +133,14 @@ impl Initial {
     }
 }
 
+/// The form a String variable's text must have, checked by `fmi2SetString`
+/// before the value is stored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TextFormat {
+    /// Obstacle segments `"x1 y1 x2 y2; …"` in cm (`models::obstacles`).
+    Obstacles,
+}
+
 /// A value of one of the four FMI types.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Value {

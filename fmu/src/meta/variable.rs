@@ -2,7 +2,7 @@
 //! the C ABI checks (type, causality, variability). Models declare their variables
 //! in tables ([`super::table`]); this is the form those tables resolve to.
 
-use super::types::{Causality, Initial, Value, VarType, Variability, Vr};
+use super::types::{format_real, Causality, Initial, TextFormat, Value, VarType, Variability, Vr};
 use serde::{Deserialize, Serialize};
 
 /// One model variable with everything modelDescription.xml says about it.
@@ -28,6 +28,16 @@ pub struct Variable {
     pub description: String,
     /// For outputs: the inputs it depends on directly (direct feedthrough).
     pub depends_on: Vec<Vr>,
+    /// Smallest allowed value (Real and Integer; `min` in the XML). `fmi2Set*`
+    /// refuses a value below it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    /// Largest allowed value (Real and Integer; `max` in the XML).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    /// For Strings: the form the text must have; `fmi2SetString` checks it at once.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub format: Option<TextFormat>,
 }
 
 impl Variable {
@@ -45,6 +55,9 @@ impl Variable {
             unit: None,
             description: String::new(),
             depends_on: Vec::new(),
+            min: None,
+            max: None,
+            format: None,
         }
     }
 
@@ -92,5 +105,69 @@ impl Variable {
     pub fn depends(mut self, inputs: &[Vr]) -> Self {
         self.depends_on = inputs.to_vec();
         self
+    }
+
+    /// Sets the allowed range `min ..= max` (Real and Integer variables).
+    pub fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    /// Sets the form a String variable's text must have.
+    pub fn format(mut self, format: TextFormat) -> Self {
+        self.format = Some(format);
+        self
+    }
+
+    /// Why `x` is not an allowed value of this variable (NaN, ±inf, or outside
+    /// `min ..= max`), or `None` when it is.
+    pub fn refuse_real(&self, x: f64) -> Option<String> {
+        if x.is_nan() {
+            return Some(format!("{} cannot be set to NaN", self.name));
+        }
+        if x.is_infinite() {
+            let sign = if x > 0.0 { "+" } else { "-" };
+            return Some(format!("{} cannot be set to {sign}infinity", self.name));
+        }
+        self.refuse_outside(x, &format_real(x))
+    }
+
+    /// Why `i` is not an allowed value of this Integer (outside `min ..= max`),
+    /// or `None` when it is.
+    pub fn refuse_integer(&self, i: i32) -> Option<String> {
+        self.refuse_outside(f64::from(i), &i.to_string())
+    }
+
+    fn refuse_outside(&self, x: f64, text: &str) -> Option<String> {
+        let below = self.min.is_some_and(|m| x < m);
+        let above = self.max.is_some_and(|m| x > m);
+        if !(below || above) {
+            return None;
+        }
+        let bound = |b: Option<f64>| b.map(|b| self.bound_text(b));
+        let range = match (bound(self.min), bound(self.max)) {
+            (Some(lo), Some(hi)) => format!("the range {lo} .. {hi}"),
+            (Some(lo), None) => format!("the range from {lo} up"),
+            (None, Some(hi)) => format!("the range up to {hi}"),
+            (None, None) => String::new(),
+        };
+        let unit = self
+            .unit
+            .as_deref()
+            .map(|u| format!(" {u}"))
+            .unwrap_or_default();
+        Some(format!(
+            "{} cannot be set to {text}: outside {range}{unit}",
+            self.name
+        ))
+    }
+
+    /// A bound as written in the XML (an integer for Integer variables).
+    pub fn bound_text(&self, b: f64) -> String {
+        match self.ty {
+            VarType::Integer if b.is_finite() => format!("{}", b as i64),
+            _ => format_real(b),
+        }
     }
 }
