@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FuzzyController" guid="{f3f48502-0b09-2f9a-03b5-4ba87b7d67c7}" description="Fuzzy controller `navigation` from navigation.fcl, evaluated exactly by fuzzy-dsl" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FuzzyController" guid="{f3e66bdd-1e55-fb23-47b1-1e108590bcbe}" description="Fuzzy controller `navigation` from navigation.fcl, evaluated exactly by fuzzy-dsl" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FuzzyController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -21,31 +21,31 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="left" valueReference="0" description="FCL input left, RANGE 0 .. 30" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real start="0.0" min="0.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="front" valueReference="1" description="FCL input front, RANGE 0 .. 30" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real start="0.0" min="0.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="right" valueReference="2" description="FCL input right, RANGE 0 .. 30" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real start="0.0" min="0.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="delta_d" valueReference="3" description="FCL input delta_d, RANGE 0 .. 2000" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real start="0.0" min="0.0" max="2000.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="delta_theta" valueReference="4" description="FCL input delta_theta, RANGE -3.1416 .. 3.1416" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real start="0.0" min="-3.1416" max="3.1416"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="v_left" valueReference="5" description="FCL output v_left, RANGE -5 .. 20" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real min="-5.0" max="20.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="v_right" valueReference="6" description="FCL output v_right, RANGE -5 .. 20" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real min="-5.0" max="20.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

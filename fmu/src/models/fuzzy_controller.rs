@@ -91,18 +91,24 @@ fn variables(block: &FunctionBlock, engine: &Engine) -> Vec<Variable> {
             Some((lo, hi)) if lo <= hi => 0.0_f64.clamp(lo, hi),
             _ => 0.0,
         };
-        variables.push(
-            Variable::input(i as u32, name, Value::Real(start)).doc(&describe(name, "input")),
-        );
+        let var = Variable::input(i as u32, name, Value::Real(start)).doc(&describe(name, "input"));
+        variables.push(with_range(var, range_of(name)));
     }
     for (j, name) in engine.output_names().iter().enumerate() {
-        variables.push(
-            Variable::output(n_in + j as u32, name, VarType::Real)
-                .doc(&describe(name, "output"))
-                .depends(&inputs),
-        );
+        let var = Variable::output(n_in + j as u32, name, VarType::Real)
+            .doc(&describe(name, "output"))
+            .depends(&inputs);
+        variables.push(with_range(var, range_of(name)));
     }
     variables
+}
+
+/// `var` with min/max from its FCL RANGE, when the file gives a proper one.
+fn with_range(var: Variable, range: Option<(f64, f64)>) -> Variable {
+    match range {
+        Some((lo, hi)) if lo <= hi && lo.is_finite() && hi.is_finite() => var.range(lo, hi),
+        _ => var,
+    }
 }
 
 /// The metadata of the FuzzyController for FCL `text` (stored as
