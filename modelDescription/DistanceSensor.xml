@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DistanceSensor" guid="{91f1fb37-c12c-b65d-6ecb-8361573725ff}" description="Three distance rays against segment obstacles, with the sensor memory" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DistanceSensor" guid="{0febe391-a1d3-f46a-c5cc-9879fec1704c}" description="Three distance rays against segment obstacles, with the sensor memory" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DistanceSensor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Robot" guid="{c58f080a-e0a1-6ee9-ce6e-6072e01fded0}" description="The complete wheeled mobile robot with fuzzy navigation (paper figs 1, 15-17)" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Robot" guid="{015406c7-cca8-a6d1-51d1-e7d0a5aa1c08}" description="The complete wheeled mobile robot with fuzzy navigation (paper figs 1, 15-17)" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Robot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>

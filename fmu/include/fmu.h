@@ -235,7 +235,8 @@ fmi2Component fmi2Instantiate(fmi2String instance_name,
                               fmi2Boolean logging_on);
 
 /*
- `fmi2FreeInstance`: frees the instance; NULL is ignored.
+ `fmi2FreeInstance`: frees the instance in any state (logged in `logCalls`);
+ NULL is ignored.
 
  # Safety
  `c` is NULL or a live instance handle, not used afterwards.
@@ -333,9 +334,9 @@ enum fmi2Status fmi2GetString(fmi2Component c,
                               fmi2String *value);
 
 /*
- `fmi2SetReal`. Non-finite values are stored; a non-finite input makes the
- next `fmi2DoStep` return `fmi2Discard`, a non-finite parameter makes
- `fmi2ExitInitializationMode` fail.
+ `fmi2SetReal`: NaN, ±inf and values outside a variable's min/max are refused
+ with `fmi2Error` and a logged reason naming the variable; nothing of a
+ refused call is stored.
 
  # Safety
  `vr` and `value` hold `nvr` elements.
@@ -346,7 +347,7 @@ enum fmi2Status fmi2SetReal(fmi2Component c,
                             const fmi2Real *value);
 
 /*
- `fmi2SetInteger`.
+ `fmi2SetInteger`: values outside a variable's min/max are refused.
 
  # Safety
  `vr` and `value` hold `nvr` elements.
@@ -368,7 +369,8 @@ enum fmi2Status fmi2SetBoolean(fmi2Component c,
                                const fmi2Boolean *value);
 
 /*
- `fmi2SetString`: each string must be non-NULL UTF-8.
+ `fmi2SetString`: each string must be non-NULL UTF-8, and a variable with a
+ text format (`obstacles`) must parse; bad text is refused at once.
 
  # Safety
  `vr` and `value` hold `nvr` elements; each string is NUL-terminated.

@@ -88,23 +88,240 @@ fn wrong_order_and_fixed_parameters_are_errors_that_move_to_error() {
     assert!(k.terminate().is_err());
 }
 
+fn set_real(i: &mut Instance, name: &str, x: f64) -> Result<Fmi2Status, String> {
+    let v = vr(i, name);
+    let r = i.set("fmi2SetReal", VarType::Real, &[v], vec![Value::Real(x)]);
+    let ok = r.as_ref().is_ok_and(|s| *s == Fmi2Status::Ok);
+    let msg = r.as_ref().err().map(|f| f.msg.clone());
+    let st = i.finish("fmi2SetReal", r);
+    match (ok, msg) {
+        (true, _) => Ok(st),
+        (false, m) => {
+            assert_eq!(st, Fmi2Status::Error);
+            Err(m.unwrap_or_default())
+        }
+    }
+}
+
+fn string(i: &mut Instance, name: &str) -> String {
+    let v = vr(i, name);
+    let mut out = String::new();
+    i.get("fmi2GetString", VarType::String, &[v], |_, x| {
+        if let Value::String(s) = x {
+            out = s.clone();
+        }
+    })
+    .unwrap();
+    out
+}
+
 #[test]
-fn a_nan_input_discards_the_step_and_keeps_the_time() {
+fn nan_and_infinite_reals_are_refused_at_once_naming_the_variable() {
+    for (bad, word) in [
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "+infinity"),
+        (f64::NEG_INFINITY, "-infinity"),
+    ] {
+        let mut k = instance("Kinematics");
+        start(&mut k);
+        let before = real(&mut k, "v_left");
+        let e = set_real(&mut k, "v_left", bad).unwrap_err();
+        assert!(e.contains("v_left") && e.contains(word), "{e}");
+        assert_eq!(k.state(), State::Error);
+        assert_eq!(real(&mut k, "v_left").to_bits(), before.to_bits());
+        // Also a parameter before initialization.
+        let mut k = instance("Kinematics");
+        let e = set_real(&mut k, "wheel_base", bad).unwrap_err();
+        assert!(e.contains("wheel_base") && e.contains(word), "{e}");
+    }
+}
+
+#[test]
+fn a_refused_call_sets_none_of_its_values() {
     let mut k = instance("Kinematics");
     start(&mut k);
-    let vl = vr(&k, "v_left");
-    k.set(
+    let (vl, vr_) = (vr(&k, "v_left"), vr(&k, "v_right"));
+    let r = k.set(
         "fmi2SetReal",
         VarType::Real,
-        &[vl],
-        vec![Value::Real(f64::NAN)],
+        &[vl, vr_],
+        vec![Value::Real(3.0), Value::Real(f64::NAN)],
+    );
+    let e = r.unwrap_err();
+    assert!(
+        e.msg.contains("v_right") && e.msg.contains(&format!("vr {vr_}")),
+        "{}",
+        e.msg
+    );
+    assert_eq!(real(&mut k, "v_left"), 0.0);
+}
+
+fn fuzzy_controller() -> Instance {
+    let text = robot::control::fuzzy::NAVIGATION_FCL;
+    let info =
+        fmu::models::fuzzy_controller::info("FuzzyController", "navigation.fcl", text).unwrap();
+    let dir = resources(&info, "fc-range");
+    let logger = Logger::new(None, std::ptr::null_mut(), "t", false);
+    Instance::new(
+        "t",
+        info,
+        Context {
+            resource_dir: Some(dir),
+        },
+        logger,
     )
-    .unwrap();
-    let r = k.do_step(0.0, 0.05);
-    assert_eq!(k.finish("fmi2DoStep", r), Fmi2Status::Discard);
-    assert_eq!(k.state(), State::StepFailed);
-    assert_eq!(k.last_successful_time().unwrap(), 0.0);
-    assert!(!k.terminated_status().unwrap());
+    .unwrap()
+}
+
+#[test]
+fn fuzzy_controller_inputs_carry_the_fcl_range_and_refuse_values_outside_it() {
+    let mut c = fuzzy_controller();
+    let left = c.info().by_name("left").unwrap().clone();
+    assert_eq!((left.min, left.max), (Some(0.0), Some(30.0)));
+    let v_left = c.info().by_name("v_left").unwrap().clone();
+    assert_eq!((v_left.min, v_left.max), (Some(-5.0), Some(20.0)));
+    start(&mut c);
+    // The bounds themselves are allowed.
+    assert_eq!(set_real(&mut c, "left", 30.0), Ok(Fmi2Status::Ok));
+    assert_eq!(set_real(&mut c, "left", 0.0), Ok(Fmi2Status::Ok));
+    let lowest = c.info().by_name("delta_theta").unwrap().min.unwrap();
+    assert_eq!(set_real(&mut c, "delta_theta", lowest), Ok(Fmi2Status::Ok));
+    let e = set_real(&mut c, "left", 30.5).unwrap_err();
+    assert_eq!(
+        e,
+        "left cannot be set to 30.5: outside the range 0.0 .. 30.0 (vr 0); no value of this call was set"
+    );
+    let mut c = fuzzy_controller();
+    start(&mut c);
+    let e = set_real(&mut c, "delta_theta", -3.2).unwrap_err();
+    assert!(e.contains("delta_theta") && e.contains("-3.2") && e.contains("-3.1416 .. 3.1416"));
+    assert_eq!(c.state(), State::Error);
+    assert!(!e.contains("Some("), "{e}");
+}
+
+#[test]
+fn a_bad_obstacles_string_is_refused_by_set_string_with_the_segment() {
+    for model in ["Robot", "DistanceSensor", "Formation"] {
+        let mut r = instance(model);
+        let before = r.info().by_name("obstacles").unwrap().start.clone();
+        let ob = vr(&r, "obstacles");
+        for (bad, words) in [
+            (
+                "abuse",
+                &["segment 1", "\"abuse\" is not a finite number"][..],
+            ),
+            (
+                "0 0 5 5; 1 2 3",
+                &["segment 2", "has 3 numbers, expected 4"][..],
+            ),
+            ("0 0 5 5;; 1 2 inf 4", &["segment 3", "\"inf\""][..]),
+        ] {
+            let mut r = instance(model);
+            let e = r
+                .set(
+                    "fmi2SetString",
+                    VarType::String,
+                    &[ob],
+                    vec![Value::String(bad.into())],
+                )
+                .unwrap_err();
+            assert_eq!(e.status, Fmi2Status::Error);
+            for w in words {
+                assert!(e.msg.contains(w), "{model}: {bad}: {}", e.msg);
+            }
+            assert!(e.msg.contains("obstacles"), "{}", e.msg);
+        }
+        // Good text is taken; the value read back is what was set.
+        let good = "1 2 3 4; 5 6 7 8";
+        assert_eq!(
+            r.set(
+                "fmi2SetString",
+                VarType::String,
+                &[ob],
+                vec![Value::String(good.into())]
+            )
+            .unwrap(),
+            Fmi2Status::Ok
+        );
+        r.setup_experiment(0.0, None).unwrap();
+        r.enter_initialization_mode().unwrap();
+        assert_eq!(string(&mut r, "obstacles"), good);
+        assert_ne!(before, Some(Value::String(good.into())));
+    }
+}
+
+#[test]
+fn after_an_error_reset_returns_to_instantiated_and_runs_like_new() {
+    let mut a = instance("Robot");
+    start(&mut a);
+    run(&mut a, 0, 10);
+    set_real(&mut a, "target_x", f64::NAN).unwrap_err();
+    assert_eq!(a.state(), State::Error);
+    // fmi2Terminate is not among the calls FMI 2.0 allows in state error.
+    let r = a.terminate();
+    let e = r.as_ref().unwrap_err().msg.clone();
+    assert!(
+        e.contains("fmi2Reset") && e.contains("fmi2SetFMUstate"),
+        "{e}"
+    );
+    assert_eq!(a.finish("fmi2Terminate", r), Fmi2Status::Error);
+    assert_eq!(a.state(), State::Error);
+    let r = a.reset();
+    assert_eq!(a.finish("fmi2Reset", r), Fmi2Status::Ok);
+    assert_eq!(a.state(), State::Instantiated);
+    start(&mut a);
+    let mut b = instance("Robot");
+    start(&mut b);
+    assert_eq!(run(&mut a, 0, 100), run(&mut b, 0, 100));
+}
+
+#[test]
+fn after_an_error_set_fmu_state_restores_the_saved_state_and_its_state_machine_state() {
+    let mut a = instance("Robot");
+    start(&mut a);
+    run(&mut a, 0, 20);
+    let snap = a.snapshot().unwrap();
+    let after = run(&mut a, 20, 30);
+    let r = a.do_step(0.0, -1.0);
+    assert_eq!(a.finish("fmi2DoStep", r), Fmi2Status::Error);
+    assert_eq!(a.state(), State::Error);
+    let r = a.restore(&snap);
+    assert_eq!(a.finish("fmi2SetFMUstate", r), Fmi2Status::Ok);
+    assert_eq!(a.state(), State::StepComplete);
+    assert_eq!(run(&mut a, 20, 30), after);
+    // A state saved in initialization mode comes back in initialization mode.
+    let mut b = instance("Kinematics");
+    b.setup_experiment(0.0, None).unwrap();
+    b.enter_initialization_mode().unwrap();
+    let init = b.snapshot().unwrap();
+    b.exit_initialization_mode().unwrap();
+    let r = b.do_step(5.0, 0.05);
+    assert_eq!(b.finish("fmi2DoStep", r), Fmi2Status::Error);
+    let r = b.restore(&init);
+    assert_eq!(b.finish("fmi2SetFMUstate", r), Fmi2Status::Ok);
+    assert_eq!(b.state(), State::InitializationMode);
+    b.exit_initialization_mode().unwrap();
+    b.do_step(0.0, 0.05).unwrap();
+}
+
+#[test]
+fn after_fatal_nothing_but_free_instance_is_allowed() {
+    let mut a = instance("Kinematics");
+    start(&mut a);
+    let snap = a.snapshot().unwrap();
+    a.mark_fatal("fmi2DoStep", "test");
+    assert_eq!(a.state(), State::Fatal);
+    let r = a.reset();
+    let e = r.as_ref().unwrap_err().msg.clone();
+    assert!(e.contains("only fmi2FreeInstance"), "{e}");
+    a.finish("fmi2Reset", r);
+    let r = a.restore(&snap);
+    assert!(r.is_err());
+    a.finish("fmi2SetFMUstate", r);
+    assert!(a
+        .get("fmi2GetReal", VarType::Real, &[0], |_, _| {})
+        .is_err());
+    assert_eq!(a.state(), State::Fatal);
 }
 
 #[test]
@@ -195,19 +412,6 @@ fn reset_then_rerun_equals_a_fresh_instance() {
 
 #[test]
 fn malformed_parameters_fail_initialization_with_a_reason() {
-    let mut r = instance("Robot");
-    let ob = vr(&r, "obstacles");
-    r.set(
-        "fmi2SetString",
-        VarType::String,
-        &[ob],
-        vec![Value::String("1 2 3".into())],
-    )
-    .unwrap();
-    r.setup_experiment(0.0, None).unwrap();
-    r.enter_initialization_mode().unwrap();
-    let e = r.exit_initialization_mode().unwrap_err();
-    assert!(e.msg.contains("segment 1"), "{}", e.msg);
     let mut r = instance("Robot");
     let rules = vr(&r, "rules");
     r.set(

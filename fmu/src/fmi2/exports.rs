@@ -285,7 +285,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }));
     let fail_logger = || Logger::new(f.logger, f.component_environment, &shown, true);
     match r {
-        Ok(Ok(inst)) => Box::into_raw(inst) as Fmi2Component,
+        Ok(Ok(inst)) => {
+            inst.log_instantiated();
+            Box::into_raw(inst) as Fmi2Component
+        }
         Ok(Err(msg)) => {
             fail_logger().log(
                 Fmi2Status::Error,
@@ -308,7 +311,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
 }
 
-/// `fmi2FreeInstance`: frees the instance; NULL is ignored.
+/// `fmi2FreeInstance`: frees the instance in any state (logged in `logCalls`);
+/// NULL is ignored.
 ///
 /// # Safety
 /// `c` is NULL or a live instance handle, not used afterwards.
@@ -318,6 +322,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
     if let Some(inst) = unsafe { instance(c) } {
         inst.magic = 0;
         let _ = catch_unwind(AssertUnwindSafe(|| {
+            inst.log_freed();
             // SAFETY: `c` came from `Box::into_raw` in fmi2Instantiate and is freed once.
             drop(unsafe { Box::from_raw(c as *mut Instance) });
         }));
@@ -552,9 +557,9 @@ unsafe fn set_values<T: Copy>(
     }
 }
 
-/// `fmi2SetReal`. Non-finite values are stored; a non-finite input makes the
-/// next `fmi2DoStep` return `fmi2Discard`, a non-finite parameter makes
-/// `fmi2ExitInitializationMode` fail.
+/// `fmi2SetReal`: NaN, ±inf and values outside a variable's min/max are refused
+/// with `fmi2Error` and a logged reason naming the variable; nothing of a
+/// refused call is stored.
 ///
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
@@ -573,7 +578,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     }
 }
 
-/// `fmi2SetInteger`.
+/// `fmi2SetInteger`: values outside a variable's min/max are refused.
 ///
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
@@ -611,7 +616,8 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     }
 }
 
-/// `fmi2SetString`: each string must be non-NULL UTF-8.
+/// `fmi2SetString`: each string must be non-NULL UTF-8, and a variable with a
+/// text format (`obstacles`) must parse; bad text is refused at once.
 ///
 /// # Safety
 /// `vr` and `value` hold `nvr` elements; each string is NUL-terminated.

@@ -5,7 +5,7 @@ use super::logger::{Category, Logger};
 use super::state::{Func, State};
 use super::types::Fmi2Status;
 use crate::meta::info::ModelInfo;
-use crate::meta::types::{Causality, Value, VarType, Variability, Vr};
+use crate::meta::types::{Causality, TextFormat, Value, VarType, Variability, Vr};
 use crate::meta::variable::Variable;
 use crate::model::{Context, Log, Model, ModelError};
 use crate::models::fuzzy_controller::FclError;
@@ -125,6 +125,9 @@ pub struct Instance {
     pub logger: Logger,
     strings: Vec<CString>,
     log: Log,
+    /// The current call with its arguments (`fmi2DoStep(t=0, h=0.05)`), logged by
+    /// [`Instance::finish`] with the status the call really returns.
+    call: Option<String>,
     /// Real inputs, checked for NaN/inf before every step.
     real_inputs: Vec<Vr>,
     /// Real inputs and parameters, checked at fmi2ExitInitializationMode.
@@ -170,6 +173,7 @@ impl Instance {
             logger,
             strings: Vec::new(),
             log: Log::default(),
+            call: None,
             real_inputs,
             real_settable,
         })
@@ -190,17 +194,30 @@ impl Instance {
         self.logger.log(status, cat, msg);
     }
 
-    /// Finishes a call: logs a failure with the function name, escalates the state
-    /// (`fmi2Error` → error, `fmi2Fatal` → fatal) and returns the status.
+    /// Finishes a call: logs it with the status it really returns (a traced
+    /// lifecycle call in `logCalls`, a failure in its status category, both named
+    /// by the function), escalates the state (`fmi2Error` → error, `fmi2Fatal` →
+    /// fatal) and returns the status.
     pub fn finish(&mut self, func: &str, r: CallResult) -> Fmi2Status {
         self.flush_events();
+        let call = self.call.take();
         match r {
-            Ok(s) => s,
+            Ok(s) => {
+                if let Some(call) = call {
+                    self.log(s, Category::Calls, &format!("{call}: {}", status_word(s)));
+                }
+                s
+            }
             Err(f) => {
+                let mut cat = Category::for_status(f.status);
+                if !self.logger.enabled(cat) && call.is_some() {
+                    cat = Category::Calls;
+                }
+                let call = call.unwrap_or_else(|| func.to_string());
                 self.log(
                     f.status,
-                    Category::for_status(f.status),
-                    &format!("{func}: {}", f.msg),
+                    cat,
+                    &format!("{call}: {}: {}", status_word(f.status), f.msg),
                 );
                 match f.status {
                     // fatal is final: nothing but fmi2FreeInstance leaves it.
@@ -233,22 +250,53 @@ impl Instance {
         }
     }
 
-    fn trace(&self, msg: impl FnOnce() -> String) {
+    /// Records the current lifecycle call for `logCalls`; [`Instance::finish`]
+    /// logs it once the status is known.
+    fn trace(&mut self, msg: impl FnOnce() -> String) {
         if self.logger.enabled(Category::Calls) {
-            self.log(Fmi2Status::Ok, Category::Calls, &msg());
+            self.call = Some(msg());
         }
     }
 
     /// Fails unless `func` may be called in the current state.
     pub fn check(&self, func: Func, name: &str) -> Result<(), Fail> {
         if func.allowed_in(self.state) {
-            Ok(())
-        } else {
-            Err(Fail::error(format!(
-                "{name} is not allowed in state {}",
-                self.state.name()
-            )))
+            return Ok(());
         }
+        let hint = match self.state {
+            State::Error => {
+                "; after fmi2Error only fmi2Reset, fmi2SetFMUstate, the getters \
+                 (for diagnosis) and fmi2FreeInstance are allowed"
+            }
+            State::Fatal => "; after fmi2Fatal only fmi2FreeInstance is allowed",
+            _ => "",
+        };
+        Err(Fail::error(format!(
+            "{name} is not allowed in state {}{hint}",
+            self.state.name()
+        )))
+    }
+
+    /// Logs `fmi2Instantiate` (category `logCalls`) once the instance exists.
+    pub fn log_instantiated(&self) {
+        let info = &self.proto.info;
+        self.log(
+            Fmi2Status::Ok,
+            Category::Calls,
+            &format!(
+                "fmi2Instantiate(\"{}\", model {}, GUID {}): OK",
+                self.name, info.model_name, self.guid
+            ),
+        );
+    }
+
+    /// Logs `fmi2FreeInstance` (category `logCalls`) just before the instance goes.
+    pub fn log_freed(&self) {
+        self.log(
+            Fmi2Status::Ok,
+            Category::Calls,
+            &format!("fmi2FreeInstance (state {}): OK", self.state.name()),
+        );
     }
 
     /// `fmi2SetDebugLogging`.
@@ -268,7 +316,10 @@ impl Instance {
     /// `fmi2SetupExperiment` (the tolerance is accepted and unused: steps are exact).
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
         self.check(Func::SetupExperiment, "fmi2SetupExperiment")?;
-        self.trace(|| format!("fmi2SetupExperiment(start={start}, stop={stop:?})"));
+        self.trace(|| {
+            let stop = stop.map_or_else(|| "undefined".to_string(), |s| s.to_string());
+            format!("fmi2SetupExperiment(startTime={start}, stopTime={stop})")
+        });
         if !start.is_finite() {
             return Err(Fail::error(format!("startTime {start} is not finite")));
         }
@@ -347,15 +398,15 @@ impl Instance {
             })
     }
 
-    fn lookup(&self, vr: Vr, ty: VarType, func: &str) -> Result<&Variable, Fail> {
+    fn lookup(&self, vr: Vr, ty: VarType) -> Result<&Variable, Fail> {
         let var = self
             .proto
             .info
             .variable(vr)
-            .ok_or_else(|| Fail::error(format!("{func}: unknown value reference {vr}")))?;
+            .ok_or_else(|| Fail::error(format!("unknown value reference {vr}")))?;
         if var.ty != ty {
             return Err(Fail::error(format!(
-                "{func}: value reference {vr} ({}) is a {}, not a {}",
+                "value reference {vr} ({}) is a {}, not a {}",
                 var.name,
                 var.ty.xml_name(),
                 ty.xml_name()
@@ -392,7 +443,7 @@ impl Instance {
     ) -> CallResult {
         self.check(Func::Get, func)?;
         for &vr in vrs {
-            self.lookup(vr, ty, func)?;
+            self.lookup(vr, ty)?;
         }
         self.refresh()?;
         for (i, &vr) in vrs.iter().enumerate() {
@@ -420,7 +471,7 @@ impl Instance {
     pub fn set(&mut self, func: &str, ty: VarType, vrs: &[Vr], values: Vec<Value>) -> CallResult {
         self.check(Func::Set, func)?;
         for &vr in vrs {
-            let var = self.lookup(vr, ty, func)?;
+            let var = self.lookup(vr, ty)?;
             let ok = match var.causality {
                 Causality::Input => true,
                 Causality::Parameter => match var.variability {
@@ -441,9 +492,16 @@ impl Instance {
                     (c, _) => format!("{} and cannot be set", describe(c)),
                 };
                 return Err(Fail::error(format!(
-                    "{func}: {} (vr {vr}) is {what} (state {})",
+                    "{} (vr {vr}) is {what} (state {})",
                     var.name,
                     self.state.name()
+                )));
+            }
+        }
+        for (&vr, v) in vrs.iter().zip(&values) {
+            if let Some(why) = self.proto.info.variable(vr).and_then(|var| refusal(var, v)) {
+                return Err(Fail::error(format!(
+                    "{why} (vr {vr}); no value of this call was set"
                 )));
             }
         }
@@ -573,6 +631,33 @@ impl Instance {
     /// The instance name.
     pub fn name(&self) -> &str {
         &self.name
+    }
+}
+
+/// Why `value` may not be stored in `var`: NaN, ±inf or outside min/max for
+/// Reals, outside min/max for Integers, text of the wrong form for Strings.
+fn refusal(var: &Variable, value: &Value) -> Option<String> {
+    match value {
+        Value::Real(x) => var.refuse_real(*x),
+        Value::Integer(i) => var.refuse_integer(*i),
+        Value::Boolean(_) => None,
+        Value::String(text) => match var.format? {
+            TextFormat::Obstacles => crate::models::obstacles::parse(text)
+                .err()
+                .map(|e| format!("{} cannot be set to \"{text}\": {e}", var.name)),
+        },
+    }
+}
+
+/// A status in plain words, as the log lines give it.
+pub fn status_word(s: Fmi2Status) -> &'static str {
+    match s {
+        Fmi2Status::Ok => "OK",
+        Fmi2Status::Warning => "warning",
+        Fmi2Status::Discard => "discard",
+        Fmi2Status::Error => "error",
+        Fmi2Status::Fatal => "fatal",
+        Fmi2Status::Pending => "pending",
     }
 }
 

@@ -171,3 +171,45 @@ impl Variable {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_refuse_values_outside_them_in_plain_words() {
+        let n = Variable::input(0, "n", Value::Integer(2)).range(1.0, 5.0);
+        assert_eq!(n.refuse_integer(1), None);
+        assert_eq!(n.refuse_integer(5), None);
+        assert_eq!(
+            n.refuse_integer(6).as_deref(),
+            Some("n cannot be set to 6: outside the range 1 .. 5")
+        );
+        let x = Variable::input(1, "x", Value::Real(0.0))
+            .unit("cm")
+            .range(-0.5, 2.0);
+        assert_eq!(x.refuse_real(2.0), None);
+        assert_eq!(
+            x.refuse_real(-0.75).as_deref(),
+            Some("x cannot be set to -0.75: outside the range -0.5 .. 2.0 cm")
+        );
+        let mut low = Variable::input(2, "y", Value::Real(0.0));
+        low.min = Some(0.0);
+        assert_eq!(
+            low.refuse_real(-1.0).as_deref(),
+            Some("y cannot be set to -1.0: outside the range from 0.0 up")
+        );
+        // Without a range only NaN and infinities are refused.
+        let free = Variable::input(3, "z", Value::Real(0.0));
+        assert_eq!(free.refuse_real(1e300), None);
+        assert_eq!(
+            free.refuse_real(f64::NEG_INFINITY).as_deref(),
+            Some("z cannot be set to -infinity")
+        );
+        assert_eq!(
+            free.refuse_real(f64::NAN).as_deref(),
+            Some("z cannot be set to NaN")
+        );
+        assert_eq!(free.refuse_integer(i32::MIN), None);
+    }
+}

@@ -32,7 +32,7 @@ fn default_range() -> Value {
 crate::variables! {
     /// The model's variables, in value-reference order. Obstacles default to fig 16's.
     pub static VARIABLES: [VarDecl<Readings>], vr {
-        OBSTACLES = string_parameter("obstacles", fig16_obstacles).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
+        OBSTACLES = string_parameter("obstacles", fig16_obstacles).format(crate::meta::TextFormat::Obstacles).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
         SENSOR_RANGE = parameter("sensor_range", Start::Computed(default_range)).unit("cm").doc("Ray range; a ray that hits nothing reads this"),
         SIDE_HOLD = parameter("side_hold", Start::Computed(memory_vars::side_hold)).unit("cm").doc(SIDE_HOLD_DOC),
         FRONT_HOLD = parameter("front_hold", Start::Computed(memory_vars::front_hold)).unit("cm").doc(FRONT_HOLD_DOC),

@@ -56,7 +56,7 @@ crate::variables! {
     pub static VARIABLES: [VarDecl<FormationOut>], vr {
         TARGET_X = parameter("target_x", Start::Computed(target_x)).unit("cm").doc("Target of the leader, x"),
         TARGET_Y = parameter("target_y", Start::Computed(target_y)).unit("cm").doc("Target of the leader, y"),
-        OBSTACLES = string_parameter("obstacles", obstacles_fig19).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 19)"),
+        OBSTACLES = string_parameter("obstacles", obstacles_fig19).format(crate::meta::TextFormat::Obstacles).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 19)"),
         FORMATION_ERROR = real("formation_error", |f| f.error).unit("cm").doc("RMS over the followers of the distance to their slot (eq. 5), now"),
     }
 }

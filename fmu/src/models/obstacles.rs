@@ -8,7 +8,8 @@ use robot::world::geometry::Segment;
 pub enum ObstaclesError {
     /// A segment without exactly four numbers.
     #[error(
-        "obstacles: segment {segment} ({text:?}) has {count} numbers, expected 4 (x1 y1 x2 y2)"
+        "obstacles: segment {segment} (\"{text}\") has {count} {}, expected 4 (x1 y1 x2 y2)",
+        if *count == 1 { "number" } else { "numbers" }
     )]
     Count {
         /// 1-based segment number.
@@ -18,11 +19,13 @@ pub enum ObstaclesError {
         /// How many numbers it has.
         count: usize,
     },
-    /// A number that does not parse or is not finite.
-    #[error("obstacles: segment {segment}: {text:?} is not a finite number")]
+    /// A word that does not parse as a number, or is not finite.
+    #[error("obstacles: segment {segment} (\"{part}\"): \"{text}\" is not a finite number")]
     Number {
         /// 1-based segment number.
         segment: usize,
+        /// The segment's text.
+        part: String,
         /// The offending word.
         text: String,
     },
@@ -40,23 +43,21 @@ pub fn parse(text: &str) -> Result<Vec<Segment>, ObstaclesError> {
         if nums.is_empty() {
             continue;
         }
-        if nums.len() != 4 {
+        let mut v = Vec::with_capacity(4);
+        for w in &nums {
+            let x = w.parse::<f64>().ok().filter(|x| x.is_finite());
+            v.push(x.ok_or_else(|| ObstaclesError::Number {
+                segment: i + 1,
+                part: part.trim().to_string(),
+                text: w.to_string(),
+            })?);
+        }
+        if v.len() != 4 {
             return Err(ObstaclesError::Count {
                 segment: i + 1,
                 text: part.trim().to_string(),
-                count: nums.len(),
+                count: v.len(),
             });
-        }
-        let mut v = [0.0; 4];
-        for (slot, s) in v.iter_mut().zip(&nums) {
-            *slot = s
-                .parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| ObstaclesError::Number {
-                    segment: i + 1,
-                    text: s.to_string(),
-                })?;
         }
         out.push(Segment::new(v[0], v[1], v[2], v[3]));
     }
@@ -94,7 +95,14 @@ mod tests {
         let e = parse("1 2 3 4; 1 2 3").unwrap_err().to_string();
         assert!(e.contains("segment 2") && e.contains("3 numbers"), "{e}");
         let e = parse("1 2 x 4").unwrap_err().to_string();
-        assert!(e.contains("\"x\""), "{e}");
+        assert!(e.contains("\"x\"") && e.contains("segment 1"), "{e}");
+        let e = parse("0 0 1 1; abuse").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "obstacles: segment 2 (\"abuse\"): \"abuse\" is not a finite number"
+        );
+        let e = parse("7").unwrap_err().to_string();
+        assert!(e.contains("has 1 number,"), "{e}");
         assert!(parse("1 2 3 inf").is_err());
         assert!(parse("1 2 3 NaN").is_err());
     }

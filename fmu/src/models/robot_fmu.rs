@@ -81,7 +81,7 @@ crate::variables! {
         WHEEL_BASE = parameter("wheel_base", Start::Computed(wheel_base)).unit("cm").doc("Distance between the wheels, l"),
         RADIUS = parameter("radius", Start::Computed(radius)).unit("cm").doc("Body radius (collisions)"),
         SENSOR_RANGE = parameter("sensor_range", Start::Computed(sensor_range)).unit("cm").doc("Ray range"),
-        OBSTACLES = string_parameter("obstacles", obstacles_fig16).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
+        OBSTACLES = string_parameter("obstacles", obstacles_fig16).format(crate::meta::TextFormat::Obstacles).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 16)"),
         RULES = parameter("rules", Start::String(RULES_FILE)).doc("Navigation rules: FCL text, or a file name (relative names are in resources/)"),
         MAX_WHEEL_SPEED = parameter("max_wheel_speed", Start::Computed(max_wheel_speed)).unit("cm/s").doc("Wheel speeds are clamped to plus or minus this"),
         SIDE_HOLD = parameter("side_hold", Start::Computed(memory_vars::side_hold)).unit("cm").doc(SIDE_HOLD_DOC),
