@@ -49,6 +49,10 @@ pub struct ScalarVariable {
     pub start: Option<String>,
     /// The `unit` attribute of a Real.
     pub unit: Option<String>,
+    /// The `min` attribute of a Real or Integer, parsed.
+    pub min: Option<f64>,
+    /// The `max` attribute of a Real or Integer, parsed.
+    pub max: Option<f64>,
 }
 
 /// `<CoSimulation>`.
@@ -214,6 +218,8 @@ impl ModelDescription {
                     var_type: VarType::Real,
                     start: None,
                     unit: None,
+                    min: None,
+                    max: None,
                 });
             }
             "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
@@ -229,6 +235,20 @@ impl ModelDescription {
                     };
                     var.start = attrs.get("start").cloned();
                     var.unit = attrs.get("unit").cloned();
+                    let bound = |key: &str| -> Result<Option<f64>, DescriptionError> {
+                        attrs
+                            .get(key)
+                            .map(|b| {
+                                b.parse().map_err(|_| {
+                                    DescriptionError::Invalid(format!(
+                                        "{key}=\"{b}\" is not a number"
+                                    ))
+                                })
+                            })
+                            .transpose()
+                    };
+                    var.min = bound("min")?;
+                    var.max = bound("max")?;
                 }
             }
             "Unknown" => {

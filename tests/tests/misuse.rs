@@ -400,8 +400,9 @@ fn do_step_at_the_wrong_communication_point_is_an_error() {
 
 // ---------------------------------------------------------------- bad values
 
-/// NaN or ±inf never enters the model: either fmi2SetReal refuses it, or the next
-/// fmi2DoStep does, and no output ever becomes non-finite.
+/// NaN or ±inf never enters the model: fmi2SetReal refuses it at once with
+/// fmi2Error and a logged reason naming the variable, and no output ever becomes
+/// non-finite.
 #[test]
 fn nan_and_infinite_inputs_are_refused() {
     let mut probed = 0;
@@ -414,21 +415,26 @@ fn nan_and_infinite_inputs_are_refused() {
             .filter(|v| v.causality == "input" && v.var_type == VarType::Real)
             .cloned()
             .collect();
-        let h = step_size(&fmu);
         for var in inputs {
-            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for (bad, word) in [
+                (f64::NAN, "NaN"),
+                (f64::INFINITY, "+infinity"),
+                (f64::NEG_INFINITY, "-infinity"),
+            ] {
                 let inst = ready(model, "nan");
-                let set = inst.set_real(&var.name, bad);
-                let status = match set {
-                    Err(e) => e.status().unwrap(),
-                    Ok(()) => inst.step(0.0, h),
-                };
-                assert!(
-                    matches!(status, Status::Error | Status::Discard),
-                    "{model}: {} = {bad} was accepted ({status})",
+                let status = inst.set_real(&var.name, bad).map_err(|e| e.status());
+                assert_eq!(
+                    status,
+                    Err(Some(Status::Error)),
+                    "{model}: {} = {bad} was not refused",
                     var.name
                 );
-                assert_logged(model, &inst.logs(), status, &[&var.name]);
+                assert_logged(
+                    model,
+                    &inst.logs(),
+                    Status::Error,
+                    &["fmi2SetReal", &var.name, word],
+                );
                 if let Ok(outputs) = inst.outputs() {
                     assert!(
                         non_finite(&outputs).is_empty(),
@@ -442,6 +448,49 @@ fn nan_and_infinite_inputs_are_refused() {
         assert_still_works(model);
     }
     assert!(probed >= 3 * 8, "only {probed} input probes");
+}
+
+/// Every Real or Integer input and parameter with min/max in modelDescription.xml
+/// takes its bounds and refuses a value beyond either, naming variable and range.
+#[test]
+fn values_outside_min_max_are_refused_naming_the_variable_and_range() {
+    let mut probed = 0;
+    for model in MODELS {
+        let fmu = loaded(model);
+        let ranged: Vec<_> = fmu
+            .description()
+            .variables
+            .iter()
+            .filter(|v| matches!(v.causality.as_str(), "input" | "parameter"))
+            .filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer))
+            .filter(|v| v.min.is_some() || v.max.is_some())
+            .cloned()
+            .collect();
+        for var in ranged {
+            let set = |inst: &Instance, x: f64| match var.var_type {
+                VarType::Integer => inst.set_integer(&var.name, x as i32),
+                _ => inst.set_real(&var.name, x),
+            };
+            for (bound, outside) in [(var.min, -1.0), (var.max, 1.0)] {
+                let Some(b) = bound else { continue };
+                let inst = fmu.instantiate("range").unwrap();
+                assert_eq!(set(&inst, b), Ok(()), "{model}: {} = {b}", var.name);
+                let beyond = b + outside * b.abs().max(1.0);
+                let e = set(&inst, beyond).unwrap_err();
+                assert_eq!(e.status(), Some(Status::Error), "{model}: {}", var.name);
+                assert_logged(
+                    model,
+                    &inst.logs(),
+                    Status::Error,
+                    &[&var.name, "outside the range"],
+                );
+                assert_eq!(inst.reset(), Status::Ok);
+                probed += 1;
+            }
+        }
+    }
+    // The FuzzyController's five inputs, both bounds each.
+    assert!(probed >= 10, "only {probed} range probes");
 }
 
 fn string_param_refused(model: &str, name: &str, value: &str, words: &[&str]) {
@@ -472,17 +521,37 @@ fn string_param_refused(model: &str, name: &str, value: &str, words: &[&str]) {
 }
 
 #[test]
-fn a_malformed_obstacles_string_is_refused() {
-    for model in ["Robot", "DistanceSensor"] {
-        for bad in [
-            "1 2 3",
-            "a b c d",
-            "0 0 10 10; 5 nan 6 7",
-            "1 2 3 4 5",
-            "0 0 inf 1",
+fn a_malformed_obstacles_string_is_refused_by_set_string_itself() {
+    for model in ["Robot", "DistanceSensor", "Formation"] {
+        for (bad, segment) in [
+            ("abuse", "segment 1"),
+            ("1 2 3", "segment 1"),
+            ("a b c d", "segment 1"),
+            ("0 0 10 10; 5 nan 6 7", "segment 2"),
+            ("1 2 3 4 5", "segment 1"),
+            ("0 0 1 1;; 0 0 inf 1", "segment 3"),
         ] {
-            string_param_refused(model, "obstacles", bad, &["obstacles"]);
+            let fmu = loaded(model);
+            let inst = fmu.instantiate("bad-obstacles").unwrap();
+            let before = inst
+                .fmu()
+                .description()
+                .variable("obstacles")
+                .unwrap()
+                .start
+                .clone();
+            let e = inst.set_string("obstacles", bad).unwrap_err();
+            assert_eq!(e.status(), Some(Status::Error), "{model}: {bad}");
+            assert_logged(
+                &format!("{model} obstacles={bad}"),
+                &inst.logs(),
+                Status::Error,
+                &["fmi2SetString", "obstacles", segment],
+            );
+            // Nothing was stored (the getters still answer in state error).
+            assert_eq!(inst.get_string("obstacles").ok(), before, "{model}");
         }
+        assert_still_works(model);
     }
 }
 

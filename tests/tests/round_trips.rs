@@ -39,9 +39,13 @@ fn get_and_set_fmu_state_repeats_the_next_steps_bitwise() {
         let t = N as f64 * h;
         let inputs = real_inputs(&inst);
         let first = sequences::steps(&inst, t, h, N).unwrap();
-        // Change every input after the save point: the restore must bring them back.
+        // Change every input after the save point (staying inside its max): the
+        // restore must bring them back.
         for (name, v) in &inputs {
-            inst.set_real(name, v + 1.5).unwrap();
+            let max = inst.variable(name).unwrap().max.unwrap_or(f64::INFINITY);
+            let other = if v + 1.5 <= max { v + 1.5 } else { v - 1.5 };
+            inst.set_real(name, other)
+                .unwrap_or_else(|e| panic!("{model}: {name} = {other}: {e}"));
         }
         sequences::steps(&inst, 2.0 * t, h, 3).unwrap();
         inst.set_state(&saved)

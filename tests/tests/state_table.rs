@@ -54,14 +54,20 @@ fn drive(fmu: &std::sync::Arc<LoadedFmu>, state: &str) -> Option<Probe> {
     }
     match state {
         "stepFailed" => {
-            // fmi2Discard from fmi2DoStep: a non-finite input.
+            // fmi2Discard from fmi2DoStep: a non-finite input. fmi2SetReal refuses
+            // NaN, so the NaN comes in through a restored FMU state.
             let input = fmu
                 .description()
                 .with_causality("input")
                 .find(|v| v.var_type == integration_tests::model_description::VarType::Real)?
-                .name
-                .clone();
-            inst.set_real(&input, f64::NAN).unwrap();
+                .value_reference;
+            let blob = inst.serialize(&inst.get_state().unwrap()).unwrap();
+            let crafted = inst.deserialize(&with_nan_value(&blob, input)).unwrap();
+            go(match inst.set_state(&crafted) {
+                Ok(()) => Status::Ok,
+                Err(e) => e.status().unwrap_or(Status::Fatal),
+            });
+            drop(crafted);
             assert_eq!(inst.step(0.0, h), Status::Discard, "{:#?}", inst.logs());
         }
         "terminated" => go(inst.terminate()),
@@ -69,6 +75,24 @@ fn drive(fmu: &std::sync::Arc<LoadedFmu>, state: &str) -> Option<Probe> {
         _ => {}
     }
     Some(Probe { inst, saved, blob })
+}
+
+/// A serialized FMU state of this library (a header line, then JSON whose `values`
+/// hold each Real as `{"R": bits}`, indexed by value reference) with the value at
+/// `vr` replaced by NaN.
+fn with_nan_value(blob: &[u8], vr: u32) -> Vec<u8> {
+    let split = blob
+        .iter()
+        .position(|b| *b == b'\n')
+        .expect("a header line")
+        + 1;
+    let mut json: serde_json::Value = serde_json::from_slice(&blob[split..]).unwrap();
+    let slot = &mut json["values"][vr as usize];
+    assert!(slot.get("R").is_some(), "value {vr} is not a Real: {slot}");
+    *slot = serde_json::json!({ "R": f64::NAN.to_bits() });
+    let mut out = blob[..split].to_vec();
+    out.extend(serde_json::to_vec(&json).unwrap());
+    out
 }
 
 impl Drop for Probe {
@@ -212,16 +236,19 @@ fn render(table: &[(String, Vec<Option<Status>>)]) -> String {
          Measured through the C ABI by `tests/tests/state_table.rs` (Kinematics.fmu; the\n\
          other five FMUs give the same table in every state they can reach). Each call has\n\
          valid arguments; typed getters and setters pass `nvr = 0`, so only the state\n\
-         decides. `stepFailed` is reached by a NaN input (fmi2DoStep returns fmi2Discard),\n\
-         `error` by a step size of -1. `fatal` is reached only by an internal panic, after\n\
+         decides. fmi2SetReal refuses NaN, so `stepFailed` is reached by restoring an FMU\n\
+         state whose input holds NaN (fmi2DoStep returns fmi2Discard), `error` by a step\n\
+         size of -1. `fatal` is reached only by an internal panic, after\n\
          which every function but fmi2FreeInstance returns fmi2Error.\n\n\
          Functions without an instance: `fmi2GetTypesPlatform` returns `\"default\"` and\n\
          `fmi2GetVersion` returns `\"2.0\"` at any time; `fmi2Instantiate` returns NULL\n\
          (with the reason logged when a logger exists) for a wrong GUID, fmi2ModelExchange,\n\
          NULL callbacks or an unusable resource location; `fmi2FreeInstance` accepts\n\
          every state and ignores NULL.\n\n\
-         A refusal is `Error` and is logged as `<function>: <reason>` in category\n\
-         `logStatusError`. Unsupported capabilities (directional derivatives, input\n\
+         A refusal is `Error` and is logged as `<function>: error: <reason>` in category\n\
+         `logStatusError`. From `error`, fmi2Reset (back to `instantiated`) and\n\
+         fmi2SetFMUstate (back to the saved state) recover, as FMI 2.0 allows; fmi2Terminate\n\
+         does not, and its refusal says so. Unsupported capabilities (directional derivatives, input\n\
          interpolation, output derivatives, asynchronous steps) return `Error` everywhere.\n\n",
     );
     out.push_str("| Function |");

@@ -70,10 +70,16 @@ mod valgrind {
                 String::from_utf8_lossy(&out.stdout),
                 String::from_utf8_lossy(&out.stderr)
             );
+            let stdout = String::from_utf8_lossy(&out.stdout);
             assert!(
-                String::from_utf8_lossy(&out.stdout).contains("all checks passed"),
-                "{model}: host output {}",
-                String::from_utf8_lossy(&out.stdout)
+                stdout.contains("all checks passed"),
+                "{model}: host output {stdout}"
+            );
+            // The host also ran fmi2SetReal(NaN) → fmi2Error, then fmi2Reset,
+            // initialization and 100 steps, under memcheck.
+            assert!(
+                stdout.contains("= NaN) refused, then Reset, initialization and 100 steps"),
+                "{model}: host output {stdout}"
             );
             assert!(
                 report.contains("ERROR SUMMARY: 0 errors"),

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ResourceError {
     /// Not a URI.
-    #[error("resource location {uri:?}: {source}")]
+    #[error("resource location \"{uri}\": {source}")]
     Parse {
         /// The location.
         uri: String,
@@ -17,7 +17,7 @@ pub enum ResourceError {
         source: url::ParseError,
     },
     /// Another scheme than `file:`.
-    #[error("resource location {uri:?}: only file: URIs are supported, not {scheme}:")]
+    #[error("resource location \"{uri}\": only file: URIs are supported, not {scheme}:")]
     Scheme {
         /// The location.
         uri: String,
@@ -25,7 +25,7 @@ pub enum ResourceError {
         scheme: String,
     },
     /// A remote host.
-    #[error("resource location {uri:?}: remote host {host:?} is not supported")]
+    #[error("resource location \"{uri}\": remote host \"{host}\" is not supported")]
     Remote {
         /// The location.
         uri: String,
@@ -33,7 +33,7 @@ pub enum ResourceError {
         host: String,
     },
     /// Not a local path.
-    #[error("resource location {0:?} is not a local path")]
+    #[error("resource location \"{0}\" is not a local path")]
     NotLocal(String),
 }
 

@@ -1,7 +1,8 @@
 //! `fmihost-run [--leak-for-selftest] DIR [STEPS] [NAME=VALUE…]`: drive an unpacked FMU through a short but
 //! complete life (refused instantiation, start values, initialization, steps, state
 //! save/restore and serialization, refused calls, terminate, reset, a second run, free,
-//! unload) and exit non-zero if any call that must succeed did not.
+//! a refused fmi2SetReal(NaN) with recovery by fmi2Reset and 100 steps, unload) and
+//! exit non-zero if any call that must succeed did not.
 //!
 //! It is small on purpose: the valgrind memcheck test runs it under `valgrind`.
 
@@ -153,8 +154,68 @@ fn run(args: &[String]) -> Result<Vec<String>, String> {
     );
     c.expect("logged the refusals", second.logs().len() >= 2);
     second.free();
+
+    nan_then_reset(&fmu, &start_values, h, &mut c)?;
     drop(fmu);
     Ok(c.failures)
+}
+
+/// `fmi2SetReal(NaN)` returns fmi2Error; then `fmi2Reset`, set-up, initialization
+/// and 100 steps work.
+fn nan_then_reset(
+    fmu: &std::sync::Arc<LoadedFmu>,
+    start_values: &[(String, Value)],
+    h: f64,
+    c: &mut Checker,
+) -> Result<(), String> {
+    let vars = &fmu.description().variables;
+    let real = ["input", "parameter"]
+        .iter()
+        .find_map(|k| {
+            vars.iter()
+                .find(|v| v.causality == *k && v.var_type == VarType::Real)
+        })
+        .map(|v| v.name.clone())
+        .ok_or("no settable Real")?;
+    let inst = fmu.instantiate("nan-reset").map_err(|e| e.to_string())?;
+    let refused = inst
+        .set_real(&real, f64::NAN)
+        .err()
+        .and_then(|e| e.status());
+    c.expect(
+        "SetReal(NaN) returns fmi2Error",
+        refused == Some(Status::Error),
+    );
+    c.expect("Reset after the refused NaN", inst.reset() == Status::Ok);
+    for (name, value) in start_values {
+        c.expect(
+            &format!("set {name} after the NaN"),
+            inst.set(name, value).is_ok(),
+        );
+    }
+    c.expect(
+        "SetupExperiment after the NaN",
+        inst.setup(None, 0.0, None) == Status::Ok,
+    );
+    c.expect(
+        "EnterInitializationMode after the NaN",
+        inst.enter_init() == Status::Ok,
+    );
+    c.expect(
+        "ExitInitializationMode after the NaN",
+        inst.exit_init() == Status::Ok,
+    );
+    let run = sequences::steps(&inst, 0.0, h, 100);
+    c.expect(
+        "100 steps after the NaN",
+        run.as_ref().is_ok_and(|r| r.len() == 100),
+    );
+    c.expect("Terminate after the NaN", inst.terminate() == Status::Ok);
+    inst.free();
+    println!(
+        "fmihost-run: SetReal({real} = NaN) refused, then Reset, initialization and 100 steps"
+    );
+    Ok(())
 }
 
 /// Loses one heap block on purpose, so the valgrind test can prove that memcheck as
