@@ -642,9 +642,10 @@ fn refusal(var: &Variable, value: &Value) -> Option<String> {
         Value::Integer(i) => var.refuse_integer(*i),
         Value::Boolean(_) => None,
         Value::String(text) => match var.format? {
+            // The parser's message names the variable, the segment and why.
             TextFormat::Obstacles => crate::models::obstacles::parse(text)
                 .err()
-                .map(|e| format!("{} cannot be set to \"{text}\": {e}", var.name)),
+                .map(|e| e.to_string()),
         },
     }
 }
