@@ -4,7 +4,8 @@
 
 use crate::documentation::documentation;
 use crate::error::PackError;
-use crate::model_description::model_description;
+use crate::model_description::model_description_at;
+use crate::stamp::{zip_time, Stamp};
 use fmu::meta::ModelInfo;
 use std::fs::File;
 use std::io::Write;
@@ -23,48 +24,71 @@ pub fn identifier(name: &str) -> Result<String, PackError> {
     }
 }
 
-/// Fixed metadata for every entry, so that the same input gives the same archive.
-fn options() -> SimpleFileOptions {
+/// The mode of every folder entry: `drwxr-xr-x`, so that any user who unzips
+/// the archive can enter it.
+pub const DIR_MODE: u32 = 0o755;
+/// The mode of every file entry, the binary included: `-rw-r--r--` (a shared
+/// library is mapped by the loader, not executed, and needs no execute bit).
+pub const FILE_MODE: u32 = 0o644;
+
+/// The options of every file entry: deflated, [`FILE_MODE`], dated by `stamp`
+/// (see [`crate::stamp`]), so that the same input gives the same archive.
+pub(crate) fn file_options(stamp: Option<Stamp>) -> SimpleFileOptions {
     SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(
-            zip::DateTime::from_date_and_time(2024, 1, 1, 0, 0, 0).unwrap_or_default(),
-        )
-        .unix_permissions(0o644)
+        .last_modified_time(zip_time(stamp))
+        .unix_permissions(FILE_MODE)
+}
+
+/// The options of every folder entry: [`DIR_MODE`], dated by `stamp`.
+pub(crate) fn dir_options(stamp: Option<Stamp>) -> SimpleFileOptions {
+    file_options(stamp).unix_permissions(DIR_MODE)
 }
 
 /// Writes `path` as an FMU of `info` with the given model identifier, whose
-/// binary is `library` (the bytes of `libfmu.so`).
+/// binary is `library` (the bytes of `libfmu.so`), dated by `SOURCE_DATE_EPOCH`
+/// when it is set (see [`crate::stamp`]).
 pub fn write_fmu(
     path: &Path,
     info: &ModelInfo,
     model_identifier: &str,
     library: &[u8],
 ) -> Result<(), PackError> {
+    write_fmu_dated(path, info, model_identifier, library, Stamp::from_env()?)
+}
+
+/// [`write_fmu`] with the date given: `None` writes an undated FMU.
+pub fn write_fmu_dated(
+    path: &Path,
+    info: &ModelInfo,
+    model_identifier: &str,
+    library: &[u8],
+    stamp: Option<Stamp>,
+) -> Result<(), PackError> {
     identifier(model_identifier)?;
     let tmp = path.with_extension("fmu.tmp");
     let (err, io) = (PackError::zip(path), PackError::io(path));
     let file = File::create(&tmp).map_err(&io)?;
     let mut z = zip::ZipWriter::new(file);
-    let o = options();
-    z.start_file("modelDescription.xml", o).map_err(&err)?;
-    z.write_all(model_description(info, model_identifier).as_bytes())
+    let (f, d) = (file_options(stamp), dir_options(stamp));
+    z.start_file("modelDescription.xml", f).map_err(&err)?;
+    z.write_all(model_description_at(info, model_identifier, stamp).as_bytes())
         .map_err(&io)?;
-    z.add_directory("binaries/", o).map_err(&err)?;
-    z.add_directory("binaries/linux64/", o).map_err(&err)?;
-    z.start_file(
-        format!("binaries/linux64/{model_identifier}.so"),
-        o.unix_permissions(0o755),
-    )
-    .map_err(&err)?;
+    z.add_directory("binaries/", d).map_err(&err)?;
+    z.add_directory("binaries/linux64/", d).map_err(&err)?;
+    z.start_file(format!("binaries/linux64/{model_identifier}.so"), f)
+        .map_err(&err)?;
     z.write_all(library).map_err(&io)?;
-    z.add_directory("resources/", o).map_err(&err)?;
+    // No empty folder: resources/ only when the model ships files.
+    if !info.resources.is_empty() {
+        z.add_directory("resources/", d).map_err(&err)?;
+    }
     for (name, data) in &info.resources {
-        z.start_file(format!("resources/{name}"), o).map_err(&err)?;
+        z.start_file(format!("resources/{name}"), f).map_err(&err)?;
         z.write_all(data).map_err(&io)?;
     }
-    z.add_directory("documentation/", o).map_err(&err)?;
-    z.start_file("documentation/index.html", o).map_err(&err)?;
+    z.add_directory("documentation/", d).map_err(&err)?;
+    z.start_file("documentation/index.html", f).map_err(&err)?;
     z.write_all(documentation(info).as_bytes()).map_err(&io)?;
     z.finish().map_err(&err)?;
     std::fs::rename(&tmp, path).map_err(&io)?;

@@ -63,6 +63,9 @@ pub enum PackError {
         /// `input` or `output`.
         kind: String,
     },
+    /// `SOURCE_DATE_EPOCH` is set but is not a whole number of seconds.
+    #[error("SOURCE_DATE_EPOCH={0:?} is not a number of seconds since 1970-01-01 UTC")]
+    SourceDateEpoch(String),
     /// An SSP connection names an element that is not in the system.
     #[error("connection names unknown element {0}")]
     UnknownElement(String),

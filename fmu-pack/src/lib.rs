@@ -21,6 +21,7 @@ pub mod export;
 pub mod model_description;
 pub mod packed;
 pub mod ssp;
+pub mod stamp;
 mod xml_writer;
 
 pub use archive::{identifier, write_fmu};

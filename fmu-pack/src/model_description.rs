@@ -1,5 +1,6 @@
 //! modelDescription.xml, generated from the same [`ModelInfo`] the FMU serves.
 
+use crate::stamp::Stamp;
 use crate::xml_writer::XmlOut;
 use fmu::fmi2::logger::CATEGORIES;
 use fmu::meta::{format_real, Causality, Initial, ModelInfo, VarType, Variable, UNITS};
@@ -18,27 +19,56 @@ const CAPABILITIES: [(&str, &str); 10] = [
     ("providesDirectionalDerivative", "false"),
 ];
 
+/// `author`: who wrote the models (the name in LICENSE-MIT).
+pub const AUTHOR: &str = "The wmr-fuzzy developers";
+/// `license`: the workspace's licence (LICENSE-MIT and LICENSE-APACHE).
+pub const LICENSE: &str = "MIT OR Apache-2.0";
+/// `copyright`: as in LICENSE-MIT.
+pub const COPYRIGHT: &str = "Copyright (c) 2026 The wmr-fuzzy developers";
+
+/// `generationTool`: this crate's name and version.
+pub fn generation_tool() -> String {
+    format!("wmr-fuzzy fmu-pack {}", env!("CARGO_PKG_VERSION"))
+}
+
 /// The complete modelDescription.xml for `info`, served by a binary named
-/// `<model_identifier>.so`.
+/// `<model_identifier>.so`, without `generationDateAndTime` (what an undated
+/// build writes; the checked-in golden files are this).
 pub fn model_description(info: &ModelInfo, model_identifier: &str) -> String {
+    model_description_at(info, model_identifier, None)
+}
+
+/// [`model_description`] generated at `stamp` (`generationDateAndTime`), as
+/// [`crate::write_fmu`] writes it when `SOURCE_DATE_EPOCH` is set.
+pub fn model_description_at(
+    info: &ModelInfo,
+    model_identifier: &str,
+    stamp: Option<Stamp>,
+) -> String {
     let mut x = XmlOut::new();
     let guid = info.guid();
     let version = env!("CARGO_PKG_VERSION");
-    let tool = format!("wmr-fuzzy fmu {version}");
-    x.start(
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", "2.0"),
-            ("modelName", &info.model_name),
-            ("guid", &guid),
-            ("description", &info.description),
-            ("author", "wmr-fuzzy"),
-            ("version", version),
-            ("generationTool", &tool),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ],
-    );
+    let tool = generation_tool();
+    let date = stamp.map(Stamp::iso8601);
+    let mut attrs = vec![
+        ("fmiVersion", "2.0"),
+        ("modelName", &info.model_name),
+        ("guid", &guid),
+        ("description", &info.description),
+        ("author", AUTHOR),
+        ("version", version),
+        ("copyright", COPYRIGHT),
+        ("license", LICENSE),
+        ("generationTool", &tool),
+    ];
+    if let Some(d) = &date {
+        attrs.push(("generationDateAndTime", d));
+    }
+    attrs.extend([
+        ("variableNamingConvention", "structured"),
+        ("numberOfEventIndicators", "0"),
+    ]);
+    x.start("fmiModelDescription", &attrs);
     x.newline(1);
     let mut cs = vec![("modelIdentifier", model_identifier)];
     cs.extend(CAPABILITIES);

@@ -8,12 +8,13 @@
 //! right without any parameter set. Only connected variables are connectors, so
 //! PositionDirection's `target_x`/`target_y` keep their start values.
 
+use crate::archive::{dir_options, file_options};
 use crate::error::PackError;
 use crate::escape::escape;
+use crate::stamp::Stamp;
 use fmu::meta::{format_real, ModelInfo};
 use std::io::Write;
 use std::path::Path;
-use zip::write::SimpleFileOptions;
 
 /// A component: instance name and model.
 pub struct Component<'a> {
@@ -141,22 +142,34 @@ pub fn system_structure(
 }
 
 /// Writes an `.ssp` archive: `SystemStructure.ssd` plus the component FMUs,
-/// copied from `fmu_dir/<modelName>.fmu` into `resources/`.
+/// copied from `fmu_dir/<modelName>.fmu` into `resources/`, with the same entry
+/// modes and dates as the FMUs (`SOURCE_DATE_EPOCH`, see [`crate::stamp`]).
 pub fn write_ssp(
     path: &Path,
     ssd: &str,
     components: &[Component<'_>],
     fmu_dir: &Path,
 ) -> Result<(), PackError> {
+    write_ssp_dated(path, ssd, components, fmu_dir, Stamp::from_env()?)
+}
+
+/// [`write_ssp`] with the date given: `None` writes an undated archive.
+pub fn write_ssp_dated(
+    path: &Path,
+    ssd: &str,
+    components: &[Component<'_>],
+    fmu_dir: &Path,
+    stamp: Option<Stamp>,
+) -> Result<(), PackError> {
     let (io, zerr) = (PackError::io(path), PackError::zip(path));
     let file = std::fs::File::create(path).map_err(&io)?;
     let mut z = zip::ZipWriter::new(file);
-    let o = SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    z.start_file("SystemStructure.ssd", o).map_err(&zerr)?;
+    let (f, d) = (file_options(stamp), dir_options(stamp));
+    z.start_file("SystemStructure.ssd", f).map_err(&zerr)?;
     z.write_all(ssd.as_bytes()).map_err(&io)?;
-    z.add_directory("resources/", o).map_err(&zerr)?;
+    if !components.is_empty() {
+        z.add_directory("resources/", d).map_err(&zerr)?;
+    }
     let mut done: Vec<&str> = Vec::new();
     for c in components {
         if done.contains(&c.info.model_name.as_str()) {
@@ -165,7 +178,7 @@ pub fn write_ssp(
         done.push(&c.info.model_name);
         let src = fmu_dir.join(format!("{}.fmu", c.info.model_name));
         let data = std::fs::read(&src).map_err(PackError::io(&src))?;
-        z.start_file(format!("resources/{}.fmu", c.info.model_name), o)
+        z.start_file(format!("resources/{}.fmu", c.info.model_name), f)
             .map_err(&zerr)?;
         z.write_all(&data).map_err(&io)?;
     }

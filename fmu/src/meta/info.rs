@@ -99,14 +99,50 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
-    /// The stable GUID: a SHA-256 of the model kind, the variable metadata and the
-    /// GUID seed, written as a braced UUID. It changes whenever the interface does.
+    /// The stable GUID: a SHA-256 of everything the modelDescription says about
+    /// the model (name, description, kind, variables, default experiment) and of
+    /// what it carries (the resources, the GUID seed: the FCL text of a
+    /// controller), written as a braced UUID. A pure function of `self` (the
+    /// runtime recognises built-in models by recomputing it): equal metadata
+    /// gives equal GUIDs, and any change of name or interface a new one. The
+    /// generation date is not part of it.
     pub fn guid(&self) -> String {
+        let ModelInfo {
+            model_name,
+            description,
+            kind,
+            variables,
+            default_experiment,
+            resources,
+            guid_seed,
+        } = self;
         let mut h = Sha256::new();
-        h.update(format!("{:?}\n", self.kind));
-        h.update(serde_json::to_string(&self.variables).unwrap_or_default());
-        h.update(b"\n");
-        h.update(self.guid_seed.as_bytes());
+        // Each part length-prefixed, so no two different models hash the same text.
+        let mut part = |label: &str, bytes: &[u8]| {
+            h.update(label.as_bytes());
+            h.update((bytes.len() as u64).to_le_bytes());
+            h.update(bytes);
+        };
+        part("modelName", model_name.as_bytes());
+        part("description", description.as_bytes());
+        part("kind", format!("{kind:?}").as_bytes());
+        part(
+            "variables",
+            serde_json::to_string(variables)
+                .unwrap_or_default()
+                .as_bytes(),
+        );
+        part(
+            "defaultExperiment",
+            serde_json::to_string(default_experiment)
+                .unwrap_or_default()
+                .as_bytes(),
+        );
+        for (name, data) in resources {
+            part("resourceName", name.as_bytes());
+            part("resource", data);
+        }
+        part("guidSeed", guid_seed.as_bytes());
         let d = h.finalize();
         let hex: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
         format!(

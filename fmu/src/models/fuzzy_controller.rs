@@ -17,6 +17,11 @@ use std::path::{Path, PathBuf};
 /// The name of the FuzzyController that `wmr pack` makes from navigation.fcl.
 pub const DEFAULT_NAME: &str = "FuzzyController";
 
+/// The resource beside the FCL file that holds the model name: the GUID covers
+/// the name, and `fmi2Instantiate` learns it from here (an FMU without it is
+/// named [`DEFAULT_NAME`]).
+pub const MODEL_NAME_FILE: &str = "modelName.txt";
+
 /// Why an FCL file gives no FuzzyController.
 #[derive(Debug, thiserror::Error)]
 pub enum FclError {
@@ -122,7 +127,10 @@ pub fn compile(
         kind: ModelKind::FuzzyController,
         variables: variables(&block, &engine),
         default_experiment: ROBOT_EXPERIMENT,
-        resources: vec![(file_name.to_string(), text.as_bytes().to_vec())],
+        resources: vec![
+            (file_name.to_string(), text.as_bytes().to_vec()),
+            (MODEL_NAME_FILE.to_string(), model_name.as_bytes().to_vec()),
+        ],
         guid_seed: text.to_string(),
     };
     Ok((info, engine))
@@ -159,7 +167,9 @@ pub fn from_resources(dir: &Path) -> Result<(ModelInfo, Engine), FclError> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    compile(DEFAULT_NAME, &name, &text)
+    let model_name = std::fs::read_to_string(dir.join(MODEL_NAME_FILE))
+        .unwrap_or_else(|_| DEFAULT_NAME.to_string());
+    compile(&model_name, &name, &text)
 }
 
 /// The controller: the compiled engine and its index buffers.
