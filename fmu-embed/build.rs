@@ -3,10 +3,12 @@
 //!
 //! The library is always built with the release profile, stripped, into
 //! `<target>/fmu-lib/` (shared by every profile, by clippy and by tests, so it is
-//! built once per source change). When `cargo-zigbuild` and `zig` are on PATH it
-//! is built against glibc 2.17 (`x86_64-unknown-linux-gnu.2.17`), so the FMUs
-//! load on old distributions; otherwise against the build machine's glibc, and
-//! the crate says so (`fmu_embed::PORTABLE`).
+//! built once per source change). When `cargo-zigbuild` is on PATH and it can
+//! find a zig (see [`zig_found`]: `CARGO_ZIGBUILD_ZIG_PATH`, `python3 -m ziglang`
+//! as the `ziglang` package from PyPI provides it, or `zig` on PATH) it is built
+//! against glibc 2.17 (`x86_64-unknown-linux-gnu.2.17`), so the FMUs load on old
+//! distributions; otherwise against the build machine's glibc, and the crate
+//! says so (`fmu_embed::PORTABLE`). `WMR_NO_ZIG=1` forces the plain build.
 //!
 //! `WMR_FMU_LIB=<file>` at build time embeds that file instead. When neither the
 //! `fmu` sources nor that variable can be found (a copy of this crate on its
@@ -25,7 +27,13 @@ fn main() {
     println!("cargo::rustc-check-cfg=cfg(fmu_portable)");
     println!("cargo::rerun-if-env-changed=WMR_FMU_LIB");
     println!("cargo::rerun-if-env-changed=WMR_NO_ZIG");
-    println!("cargo::rerun-if-env-changed=PATH");
+    for var in [
+        "PATH",
+        "CARGO_ZIGBUILD_ZIG_PATH",
+        "CARGO_ZIGBUILD_PYTHON_PATH",
+    ] {
+        println!("cargo::rerun-if-env-changed={var}");
+    }
     let out_dir = PathBuf::from(env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
     let manifest = PathBuf::from(env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets it"));
     let workspace = manifest.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -67,7 +75,7 @@ fn main() {
     }
 
     let target_dir = shared_target_dir(&out_dir).join("fmu-lib");
-    let zig = env::var_os("WMR_NO_ZIG").is_none() && on_path("cargo-zigbuild") && on_path("zig");
+    let zig = env::var_os("WMR_NO_ZIG").is_none() && on_path("cargo-zigbuild") && zig_found();
     let cargo = env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = Command::new(cargo);
     if zig {
@@ -111,7 +119,7 @@ fn main() {
     let what = if zig {
         "built against glibc 2.17 with cargo-zigbuild"
     } else {
-        "built against this machine's glibc (cargo-zigbuild and zig are not on PATH)"
+        "built against this machine's glibc (cargo-zigbuild or a zig for it is not on PATH)"
     };
     embed(&built, what, zig);
 }
@@ -139,6 +147,23 @@ fn shared_target_dir(out_dir: &Path) -> PathBuf {
         .and_then(|profile| profile.parent())
         .map(Path::to_path_buf)
         .unwrap_or_else(|| out_dir.to_path_buf())
+}
+
+/// Whether cargo-zigbuild will find a zig, looked for as it does: the
+/// `CARGO_ZIGBUILD_ZIG_PATH` file, the `ziglang` Python package
+/// (`$CARGO_ZIGBUILD_PYTHON_PATH -m ziglang`, default `python3`), or `zig` on PATH.
+fn zig_found() -> bool {
+    if env::var_os("CARGO_ZIGBUILD_ZIG_PATH").is_some_and(|p| Path::new(&p).is_file()) {
+        return true;
+    }
+    let python = env::var_os("CARGO_ZIGBUILD_PYTHON_PATH").unwrap_or_else(|| "python3".into());
+    let ziglang = Command::new(python)
+        .args(["-m", "ziglang", "version"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    ziglang || on_path("zig")
 }
 
 fn on_path(tool: &str) -> bool {
