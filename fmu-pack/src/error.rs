@@ -66,6 +66,17 @@ pub enum PackError {
     /// `SOURCE_DATE_EPOCH` is set but is not a whole number of seconds.
     #[error("SOURCE_DATE_EPOCH={0:?} is not a number of seconds since 1970-01-01 UTC")]
     SourceDateEpoch(String),
+    /// A component input of an SSP system has no connection.
+    #[error("{component}.{var} is an input but nothing is connected to it")]
+    UnconnectedInput {
+        /// The element.
+        component: String,
+        /// The input.
+        var: String,
+    },
+    /// A bundled scenario does not parse (a build defect).
+    #[error("the bundled scenario: {0}")]
+    Scenario(String),
     /// An SSP connection names an element that is not in the system.
     #[error("connection names unknown element {0}")]
     UnknownElement(String),

@@ -2,7 +2,7 @@
 
 use crate::archive::write_fmu;
 use crate::error::PackError;
-use crate::ssp::{system_structure, write_ssp, Component, ROBOT_CONNECTIONS};
+use crate::ssp::{robot_system, write_ssp, Component};
 use fmu::meta::ModelInfo;
 use fmu::models::fuzzy_controller;
 use std::path::{Path, PathBuf};
@@ -60,9 +60,9 @@ pub fn pack_all(out: &Path, library: &[u8]) -> Result<Vec<PathBuf>, PackError> {
             info: find(fuzzy_controller::DEFAULT_NAME)?,
         },
     ];
-    let ssd = system_structure("Robot", &components, &ROBOT_CONNECTIONS, 120.0)?;
+    let system = robot_system(&components)?;
     let ssp = out.join("Robot.ssp");
-    write_ssp(&ssp, &ssd, &components, out)?;
+    write_ssp(&ssp, &system, &components, out)?;
     written.push(ssp);
     Ok(written)
 }

@@ -40,7 +40,10 @@ def main(ssp, fmu, scenario):
     with open(scenario, "rb") as f:
         sc = tomllib.load(f)
     tx, ty = sc["target"]
-    r = simulate_ssp(ssp, stop_time=STOP, step_size=STEP)
+    # The target reaches PositionDirection through the system inputs, which
+    # fmpy feeds only from `input=` (else 0.0).
+    r = simulate_ssp(ssp, stop_time=STOP, step_size=STEP,
+                     input={"target_x": lambda t: tx, "target_y": lambda t: ty})
     # Rows carry the step's start time but hold end-of-step values.
     q = np.stack([r["kinematics.x"], r["kinematics.y"]], 1)
     q = np.vstack([[0.0, 0.0], q])

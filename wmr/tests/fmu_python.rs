@@ -180,6 +180,20 @@ mod python {
     }
 
     #[test]
+    fn robot_ssp_with_its_bound_parameter_set_reaches_the_fig15_target_without_collision() {
+        let ssp = packed().join("Robot.ssp");
+        let text = run_python("ssp_fig15.py", &[ssp.as_os_str()]);
+        for line in [
+            "SystemStructure.ssd: valid against SystemStructureDescription.xsd",
+            "resources/Robot.ssv: valid against SystemStructureParameterValues.xsd",
+            "every component input connected",
+            "1 passed, 0 failed",
+        ] {
+            assert!(text.contains(line), "{line:?} missing:\n{text}");
+        }
+    }
+
+    #[test]
     fn formation_fmu_in_fmpy_reproduces_wmr_simulate_of_fig19() {
         let dir = scratch("formation-vs-sim");
         let fmu = packed().join("Formation.fmu");
