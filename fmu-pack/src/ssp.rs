@@ -442,6 +442,20 @@ pub fn write_ssp_dated(
 mod tests {
     use super::*;
 
+    /// The four models of Robot.ssp (not through `crate::packed`, which uses this module).
+    fn models() -> Vec<ModelInfo> {
+        let mut m = fmu::registry::builtin_models();
+        m.push(
+            fmu::models::fuzzy_controller::info(
+                fmu::models::fuzzy_controller::DEFAULT_NAME,
+                fmu::models::defaults::RULES_FILE,
+                robot::control::fuzzy::NAVIGATION_FCL,
+            )
+            .unwrap(),
+        );
+        m
+    }
+
     fn robot_components(models: &[ModelInfo]) -> Vec<Component<'_>> {
         let find = |n: &str| models.iter().find(|m| m.model_name == n).unwrap();
         vec![
@@ -466,7 +480,7 @@ mod tests {
 
     #[test]
     fn robot_ssd_has_system_connectors_a_binding_and_a_fig15_parameter_set() {
-        let models = crate::packed::packed_models().unwrap();
+        let models = models();
         let ssp = robot_system(&robot_components(&models)).unwrap();
         for want in [
             r#"<ssd:Connector name="target_x" kind="input"><ssc:Real unit="cm"/>"#,
@@ -489,7 +503,7 @@ mod tests {
 
     #[test]
     fn an_unconnected_component_input_is_refused() {
-        let models = crate::packed::packed_models().unwrap();
+        let models = models();
         let comps = robot_components(&models);
         // Without the system's target inputs, PositionDirection's target is dangling.
         let e = system_structure(
