@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Kinematics" guid="{3a541655-a0d2-58e6-1496-e4ae2308fe2e}" description="Differential-drive kinematics (WMRD block): wheel speeds in, pose out" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Kinematics" guid="{3fadc1da-e8ab-7527-2a4b-907214e01d5f}" description="Differential-drive kinematics (WMRD block): wheel speeds in, pose out" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Kinematics" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -67,6 +67,10 @@
     <ScalarVariable name="dy" valueReference="11" description="dy/dt = v cos(theta)" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm/s"/>
     </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="dtheta" valueReference="12" description="dtheta/dt = (v_left - v_right)/wheel_base after clamping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -75,6 +79,7 @@
       <Unknown index="10" dependencies="" dependenciesKind=""/>
       <Unknown index="11" dependencies="6 7" dependenciesKind="dependent dependent"/>
       <Unknown index="12" dependencies="6 7" dependenciesKind="dependent dependent"/>
+      <Unknown index="13" dependencies="6 7" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8"/>
@@ -82,6 +87,7 @@
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
+      <Unknown index="13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

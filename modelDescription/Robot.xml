@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Robot" guid="{c58f080a-e0a1-6ee9-ce6e-6072e01fded0}" description="The complete wheeled mobile robot with fuzzy navigation (paper figs 1, 15-17)" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Robot" guid="{1b5efcfc-af0c-f395-22f1-ee1c9b25775e}" description="The complete wheeled mobile robot with fuzzy navigation (paper figs 1, 15-17)" author="wmr-fuzzy" version="0.1.0" generationTool="wmr-fuzzy fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Robot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -32,11 +32,11 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="target_x" valueReference="3" description="Target x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="target_x" valueReference="3" description="Target x (read at each control period&apos;s start, so a master can move it)" causality="input" variability="continuous">
       <Real start="300.0" unit="cm"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="target_y" valueReference="4" description="Target y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="target_y" valueReference="4" description="Target y (read at each control period&apos;s start)" causality="input" variability="continuous">
       <Real start="200.0" unit="cm"/>
     </ScalarVariable>
     <!-- index 6 -->
@@ -76,85 +76,96 @@
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="x" valueReference="14" description="Position x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="cm"/>
+    <ScalarVariable name="control_period" valueReference="14" description="Fixed period of the controller (the scenario dt); a communication step advances in whole periods, and a communication point inside one integrates the held wheel speeds up to it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.05" unit="s"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="y" valueReference="15" description="Position y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="15" description="Position x" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="theta" valueReference="16" description="Heading, from +y, clockwise positive, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="y" valueReference="16" description="Position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="dx" valueReference="17" description="dx/dt during the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="cm/s"/>
+    <ScalarVariable name="theta" valueReference="17" description="Heading, from +y, clockwise positive, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="dy" valueReference="18" description="dy/dt during the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dx" valueReference="18" description="dx/dt during the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm/s"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="e_left" valueReference="19" description="Live left ray (theta - 30 deg) at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
-      <Real unit="cm"/>
+    <ScalarVariable name="dy" valueReference="19" description="dy/dt during the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="cm/s"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="e_front" valueReference="20" description="Live front ray at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
-      <Real unit="cm"/>
+    <ScalarVariable name="dtheta" valueReference="20" description="dtheta/dt = (v_left - v_right)/wheel_base during the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="e_right" valueReference="21" description="Live right ray (theta + 30 deg) at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_left" valueReference="21" description="Live left ray (theta - 30 deg) at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="m_left" valueReference="22" description="Left reading after the sensor memory (controller input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_front" valueReference="22" description="Live front ray at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="m_front" valueReference="23" description="Front reading after the sensor memory" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_right" valueReference="23" description="Live right ray (theta + 30 deg) at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="m_right" valueReference="24" description="Right reading after the sensor memory" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_left" valueReference="24" description="Left reading after the sensor memory (controller input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="delta_d" valueReference="25" description="Distance to the target at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_front" valueReference="25" description="Front reading after the sensor memory" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="delta_theta" valueReference="26" description="Heading error at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="v_left" valueReference="27" description="Left wheel speed applied during the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="cm/s"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="v_right" valueReference="28" description="Right wheel speed applied during the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="cm/s"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="arrived" valueReference="29" description="The centre has been within 5 cm of the target" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="collisions" valueReference="30" description="Collision events so far (a contact lasting several steps counts once)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="min_clearance" valueReference="31" description="Smallest body-to-obstacle distance so far (+inf without obstacles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_right" valueReference="26" description="Right reading after the sensor memory" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="delta_d" valueReference="27" description="Distance to the target at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="cm"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="delta_theta" valueReference="28" description="Heading error at the last step&apos;s start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="v_left" valueReference="29" description="Left wheel speed applied during the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="cm/s"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="v_right" valueReference="30" description="Right wheel speed applied during the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="cm/s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="arrived" valueReference="31" description="The centre has been within 5 cm of the target (latches; the robot then stops)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="path_length" valueReference="32" description="Distance travelled so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arrival_time" valueReference="32" description="Simulated time of arrival, a multiple of control_period whatever the communication step; -1 until arrived is true" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="collisions" valueReference="33" description="Collision events so far (a contact lasting several steps counts once)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="min_clearance" valueReference="34" description="Smallest body-to-obstacle distance so far (+inf without obstacles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="cm"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="path_length" valueReference="35" description="Distance travelled so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15" dependencies="" dependenciesKind=""/>
       <Unknown index="16" dependencies="" dependenciesKind=""/>
       <Unknown index="17" dependencies="" dependenciesKind=""/>
       <Unknown index="18" dependencies="" dependenciesKind=""/>
@@ -173,9 +184,11 @@
       <Unknown index="31" dependencies="" dependenciesKind=""/>
       <Unknown index="32" dependencies="" dependenciesKind=""/>
       <Unknown index="33" dependencies="" dependenciesKind=""/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
@@ -194,6 +207,9 @@
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

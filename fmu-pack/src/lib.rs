@@ -26,4 +26,7 @@ mod xml_writer;
 pub use archive::{identifier, write_fmu};
 pub use error::PackError;
 pub use export::export_fcl;
-pub use packed::{pack_all, packed_models, write_packed_fmus};
+pub use packed::{
+    pack_all, pack_all_with, packed_models, packed_models_with, write_packed_fmus,
+    write_packed_fmus_with,
+};

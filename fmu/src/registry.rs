@@ -41,12 +41,22 @@ pub enum ResolveError {
         /// Why the resource is unusable.
         source: FclError,
     },
+    /// A Formation layout resource that is unusable.
+    #[error(
+        "GUID {guid} is not built in, and the Formation layout resource is unusable: {source}"
+    )]
+    Formation {
+        /// The GUID asked for.
+        guid: String,
+        /// Why the layout is unusable.
+        source: models::formation_fmu::LayoutError,
+    },
     /// The FCL resource defines another model.
-    #[error("GUID mismatch: the FCL in {} gives {found}, the master asked for {guid}", dir.display())]
+    #[error("GUID mismatch: the resources in {} give {found}, the master asked for {guid}", dir.display())]
     Mismatch {
         /// The resource directory.
         dir: PathBuf,
-        /// The GUID of its FCL.
+        /// The GUID of its model.
         found: String,
         /// The GUID asked for.
         guid: String,
@@ -70,8 +80,9 @@ pub fn builtin(name: &str) -> Option<ModelInfo> {
 }
 
 /// Finds the model an FMU with `guid` serves. Built-in models are recognised by
-/// their GUID alone; any other GUID must be that of the FuzzyController defined by
-/// the one `.fcl` file in `resource_dir`.
+/// their GUID alone; any other GUID must be that of the Formation whose layout
+/// (`formation.json`, `wmr pack --followers N`) is in `resource_dir`, or else of
+/// the FuzzyController defined by the one `.fcl` file there.
 pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<Prototype, ResolveError> {
     if let Some(m) = builtin_models().into_iter().find(|m| m.guid() == guid) {
         return Ok(m.into());
@@ -79,6 +90,22 @@ pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<Prototype, Res
     let Some(dir) = resource_dir else {
         return Err(ResolveError::Unknown(guid.to_string()));
     };
+    if dir.join(models::formation_fmu::LAYOUT_FILE).is_file() {
+        let info = models::formation_fmu::from_resources(dir).map_err(|source| {
+            ResolveError::Formation {
+                guid: guid.to_string(),
+                source,
+            }
+        })?;
+        if info.guid() != guid {
+            return Err(ResolveError::Mismatch {
+                dir: dir.to_owned(),
+                found: info.guid(),
+                guid: guid.to_string(),
+            });
+        }
+        return Ok(info.into());
+    }
     let (info, engine) =
         models::fuzzy_controller::from_resources(dir).map_err(|source| ResolveError::Resource {
             guid: guid.to_string(),
@@ -104,7 +131,9 @@ pub fn create(proto: &Prototype, ctx: &Context) -> Result<Box<dyn Model>, FclErr
         ModelKind::PositionDirection => Box::new(models::position_direction::PositionDirection),
         ModelKind::DistanceSensor => Box::new(models::distance_sensor::DistanceSensor::default()),
         ModelKind::Robot => Box::new(models::robot_fmu::RobotModel::new(ctx)),
-        ModelKind::Formation => Box::new(models::formation_fmu::FormationModel::new(ctx)),
+        ModelKind::Formation => {
+            Box::new(models::formation_fmu::FormationModel::new(ctx, &proto.info))
+        }
         ModelKind::FuzzyController => match &proto.engine {
             Some(engine) => Box::new(FuzzyController::with_engine(engine.clone())),
             None => Box::new(FuzzyController::new(&proto.info)?),

@@ -12,8 +12,17 @@ const H: f64 = 0.05;
 
 fn formation() -> Instance {
     let info = fmu::registry::builtin("Formation").unwrap();
+    // The rules are resources (`rules`, `formation_rules`), as in the packed FMU.
+    let dir = std::env::temp_dir().join(format!("fmu-formation-state-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, data) in &info.resources {
+        std::fs::write(dir.join(name), data).unwrap();
+    }
     let logger = Logger::new(None, std::ptr::null_mut(), "t", false);
-    let mut i = Instance::new("t", info, Context { resource_dir: None }, logger).unwrap();
+    let ctx = Context {
+        resource_dir: Some(dir),
+    };
+    let mut i = Instance::new("t", info, ctx, logger).unwrap();
     i.setup_experiment(0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode().unwrap();

@@ -169,7 +169,7 @@ fn formation_state_round_trips_by_replay() {
     let snap = f.snapshot().unwrap();
     let x = |i: &mut Instance, k: usize| {
         i.do_step(k as f64 * h, h).unwrap();
-        real(i, "follower1.x").to_bits()
+        real(i, "follower[1].x").to_bits()
     };
     let after: Vec<u64> = (50..80).map(|k| x(&mut f, k)).collect();
     let mut fresh = instance("Formation");

@@ -14,13 +14,23 @@ pub struct Args {
     /// Output directory (created if missing).
     #[arg(long, default_value = "out/fmu")]
     pub out: PathBuf,
+    /// Followers of the Formation FMU: `follower[1]` … `follower[N]`, in a V behind
+    /// the leader (1: fig 19's formation).
+    #[arg(long, default_value_t = 1, value_parser = parse_followers)]
+    pub followers: usize,
 }
 
-/// Packs everything into `out`; returns the files written.
-pub fn pack(out: &std::path::Path) -> Result<Vec<PathBuf>, String> {
+fn parse_followers(s: &str) -> Result<usize, String> {
+    let n: usize = s.parse().map_err(|e| format!("{e}"))?;
+    fmu::models::formation_fmu::check_followers(n).map_err(|e| e.to_string())
+}
+
+/// Packs everything into `out` (the Formation with `followers` followers);
+/// returns the files written.
+pub fn pack(out: &std::path::Path, followers: usize) -> Result<Vec<PathBuf>, String> {
     let lib = fmu_embed::library().map_err(|e| e.to_string())?;
     warn_if_not_portable();
-    fmu_pack::pack_all(out, &lib).map_err(|e| e.to_string())
+    fmu_pack::pack_all_with(out, &lib, followers).map_err(|e| e.to_string())
 }
 
 /// Says on stderr when the embedded library needs the build machine's glibc.
@@ -36,7 +46,7 @@ pub fn warn_if_not_portable() {
 
 /// Runs the command.
 pub fn run(args: Args) -> ExitCode {
-    match pack(&args.out) {
+    match pack(&args.out, args.followers) {
         Ok(files) => {
             for f in files {
                 println!("{}", f.display());

@@ -92,7 +92,7 @@ fn job(args: &Args, out: &Path) -> Result<bool, String> {
     let mut fmus = Vec::new();
     if !args.no_fmu {
         bar.set_message("packing FMUs");
-        fmus = crate::pack::pack(&out.join("fmu"))?;
+        fmus = crate::pack::pack(&out.join("fmu"), 1)?;
         bar.inc(1);
     }
     bar.set_message("writing the report");

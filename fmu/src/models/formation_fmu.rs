@@ -1,6 +1,16 @@
-//! `Formation`: a leader and its followers (fig 19 by default), stepped by the
-//! same `robot::simulation::sim::Simulation` as `wmr simulate`. Variables are named after the
-//! scenario's robots: `leader.x`, `follower1.x`, `follower1.mode`, …
+//! `Formation`: a leader and N followers in fig 19's world, stepped by the same
+//! `robot::simulation::sim::Simulation` as `wmr simulate`. Variables are named
+//! `leader.x`, `follower[1].x`, `follower[1].mode`, … `follower[N].x`, … (FMI's
+//! structured names). With one follower the formation is fig 19's; with more, each
+//! follower follows the one ahead of it, alternately right and left
+//! ([`formation_scenario`]). `wmr pack
+//! --followers N` packs the N-follower model; its layout is the resource
+//! [`LAYOUT_FILE`], from which the runtime rebuilds the model and checks its GUID.
+//!
+//! The controllers run at the fixed `control_period` (see [`super::periodic`]);
+//! `target_x`, `target_y` are inputs, read at each period's start. `rules` (the
+//! navigation rules of every robot) and `formation_rules` (the followers' C1) are
+//! FCL text or file names in `resources/`, as `rules` in Robot.
 //!
 //! The variables are declared once: [`VARIABLES`] for the whole formation, and
 //! per robot the groups [`START`], [`SLOT`] (followers), [`MOTION`] and
@@ -12,6 +22,9 @@
 
 use super::defaults::{fig19, RULES_FILE};
 use super::obstacles;
+use super::periodic::{advance, check_period};
+use super::robot_fmu::{ARRIVAL_TIME_DOC, CONTROL_PERIOD_DOC};
+use super::rules::load_rules;
 use super::sim_state::{load_sim, save_sim, SimSnap};
 use crate::meta::info::{DefaultExperiment, ModelInfo, ModelKind};
 use crate::meta::table::{resolve, write_outputs, Start, VarDecl};
@@ -20,14 +33,18 @@ use crate::meta::variable::Variable;
 use crate::model::{Context, Log, Model, ModelError, StateError};
 use crate::values::Values;
 use robot::blocks::kinematics::Pose;
-use robot::control::formation::reference_point;
+use robot::control::formation::controller::FORMATION_FCL;
+use robot::control::formation::{reference_point, FollowerSpec, Offset};
 use robot::control::fuzzy::NAVIGATION_FCL;
 use robot::simulation::scenario::{RobotSpec, Scenario};
 use robot::simulation::sim::Simulation;
+use robot::vehicle::ControllerSpec;
+use std::path::{Path, PathBuf};
 
 /// The formation-wide outputs.
 pub struct FormationOut {
     error: f64,
+    arrival_time: Option<f64>,
 }
 
 /// One robot's outputs.
@@ -37,6 +54,7 @@ pub struct RobotOut {
     v_right: f64,
     arrived: bool,
     collisions: i32,
+    arrival_time: f64,
     mode: i32,
     error: f64,
 }
@@ -47,17 +65,25 @@ fn target_x() -> Value {
 fn target_y() -> Value {
     Value::Real(fig19().target[1])
 }
+fn control_period() -> Value {
+    Value::Real(fig19().dt)
+}
 fn obstacles_fig19() -> Value {
     Value::String(obstacles::format(&fig19().obstacles))
 }
 
 crate::variables! {
-    /// The formation-wide variables (value references 0..4).
+    /// The formation-wide variables (value references from 0).
     pub static VARIABLES: [VarDecl<FormationOut>], vr {
-        TARGET_X = parameter("target_x", Start::Computed(target_x)).unit("cm").doc("Target of the leader, x"),
-        TARGET_Y = parameter("target_y", Start::Computed(target_y)).unit("cm").doc("Target of the leader, y"),
+        TARGET_X = input("target_x", Start::Computed(target_x)).unit("cm").doc("Target of the leader, x (read at each control period's start, so a master can move it)"),
+        TARGET_Y = input("target_y", Start::Computed(target_y)).unit("cm").doc("Target of the leader, y (read at each control period's start)"),
         OBSTACLES = string_parameter("obstacles", obstacles_fig19).doc("Segment obstacles \"x1 y1 x2 y2; ...\" in cm (default: fig 19)"),
+        CONTROL_PERIOD = parameter("control_period", Start::Computed(control_period)).unit("s").doc(CONTROL_PERIOD_DOC),
+        RULES = parameter("rules", Start::String(RULES_FILE)).doc("Navigation rules of every robot: FCL text, or a file name (relative names are in resources/)"),
+        FORMATION_RULES = parameter("formation_rules", Start::String(FORMATION_RULES_FILE)).doc("The followers' formation-keeping rules (C1): FCL text, or a file name (relative names are in resources/)"),
         FORMATION_ERROR = real("formation_error", |f| f.error).unit("cm").doc("RMS over the followers of the distance to their slot (eq. 5), now"),
+        ALL_ARRIVED = boolean("arrived", |f| f.arrival_time.is_some()).doc("Every robot has arrived (latches; the formation then stops)"),
+        ARRIVAL_TIME = real("arrival_time", |f| f.arrival_time.unwrap_or(-1.0)).unit("s").doc("Simulated time at which the last robot arrived, a multiple of control_period whatever the communication step; -1 until arrived is true"),
     }
 }
 
@@ -102,7 +128,7 @@ pub static START: [RobotParam; 3] = [
 /// A follower's slot.
 pub static SLOT: [RobotParam; 2] = [
     param(
-        "distance",
+        "offset.distance",
         "cm",
         "Slot distance d from {follow} (eq. 5)",
         |s| s.follower.as_ref().map_or(0.0, |f| f.offset.distance_cm),
@@ -113,7 +139,7 @@ pub static SLOT: [RobotParam; 2] = [
         },
     ),
     param(
-        "bearing",
+        "offset.bearing",
         "rad",
         "Slot bearing beta from {follow}'s heading, clockwise positive",
         |s| s.follower.as_ref().map_or(0.0, |f| f.offset.bearing_rad),
@@ -135,6 +161,7 @@ crate::variables! {
         V_RIGHT = real("v_right", |r| r.v_right).unit("cm/s").doc("Right wheel speed during the last step"),
         ARRIVED = boolean("arrived", |r| r.arrived).doc("Leader: within 5 cm of the target; follower: within 5 cm of its slot with everyone stopped"),
         COLLISIONS = integer("collisions", |r| r.collisions).doc("Collision events so far (obstacles and robots)"),
+        ARRIVAL_TIME = real("arrival_time", |r| r.arrival_time).unit("s").doc(ARRIVAL_TIME_DOC),
     }
 }
 
@@ -214,13 +241,112 @@ fn layout(scenario: &Scenario) -> (Vec<Variable>, Vec<RobotLayout>) {
     (vars, robots)
 }
 
-/// The model's metadata (fig 19's robots, defaults and obstacles).
+/// The bundled C1 rule file's name in `resources/`.
+pub const FORMATION_RULES_FILE: &str = "formation.fcl";
+
+/// The resource holding the formation's layout (`{"followers": N}`).
+pub const LAYOUT_FILE: &str = "formation.json";
+
+/// The largest number of followers a Formation model takes.
+pub const MAX_FOLLOWERS: usize = 100;
+
+/// The formation's layout, as stored in [`LAYOUT_FILE`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Layout {
+    /// Number of followers, 1 ..= [`MAX_FOLLOWERS`].
+    pub followers: usize,
+}
+
+/// Why a formation layout is unusable.
+#[derive(Debug, thiserror::Error)]
+pub enum LayoutError {
+    /// The follower count is out of range.
+    #[error("a formation has 1 to {MAX_FOLLOWERS} followers, not {0}")]
+    Followers(usize),
+    /// The layout file cannot be read.
+    #[error("{}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The layout file is not a layout.
+    #[error("{}: {source}", path.display())]
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: serde_json::Error,
+    },
+}
+
+/// The slot of follower `k` (from 1): 50 cm from the robot ahead of it in the
+/// chain, alternately right (odd `k`, fig 19's follower at 150 deg) and left
+/// (even `k`, at -150 deg). The result is a staggered column that stays within
+/// 25 cm of the leader's track however many followers there are (a V widens by
+/// 25 cm per pair); see docs/deviations.md, 11.
+pub fn chain_slot(k: usize) -> Offset {
+    let side = if k % 2 == 1 { 1.0 } else { -1.0 };
+    Offset {
+        distance_cm: Offset::PAPER.distance_cm,
+        bearing_rad: side * Offset::PAPER.bearing_rad,
+    }
+}
+
+/// The formation with `followers` followers: fig 19's world, leader and
+/// follower (renamed `follower[1]`); follower `k` >= 2 is a copy of fig 19's
+/// follower that follows `follower[k-1]` in the slot [`chain_slot`], starting in
+/// that slot of its predecessor's start pose.
+pub fn formation_scenario(followers: usize) -> Scenario {
+    let mut s = fig19();
+    let Some(leader) = s.robots.first().cloned() else {
+        return s;
+    };
+    let first = s.robots.get(1).cloned().unwrap_or_else(|| RobotSpec {
+        name: String::new(),
+        start: leader.start,
+        config: leader.config.clone(),
+        follower: Some(FollowerSpec::new(leader.name.clone(), Offset::PAPER)),
+    });
+    s.robots.truncate(1);
+    for k in 1..=followers {
+        let mut spec = first.clone();
+        spec.name = format!("follower[{k}]");
+        if let (Some(ahead), Some(f)) = (s.robots.last(), spec.follower.as_mut()) {
+            if k > 1 {
+                let offset = chain_slot(k);
+                f.follow = ahead.name.clone();
+                f.offset = offset;
+                let a = ahead.start;
+                let [x, y] = reference_point(a.x, a.y, a.theta, offset);
+                spec.start = Pose::new(x, y, a.theta);
+            }
+        }
+        s.robots.push(spec);
+    }
+    s
+}
+
+/// The model's metadata: fig 19 (one follower).
 pub fn info() -> ModelInfo {
-    let scenario = fig19();
+    info_with(1)
+}
+
+/// The metadata of the formation with `followers` followers (see [`formation_scenario`]).
+pub fn info_with(followers: usize) -> ModelInfo {
+    let scenario = formation_scenario(followers);
     let (variables, _) = layout(&scenario);
+    let layout_json = serde_json::to_vec(&Layout { followers }).unwrap_or_default();
+    let description = if followers == 1 {
+        "Leader-follower formation (paper section 4.3, fig 19)".to_string()
+    } else {
+        format!("Leader and {followers} followers in a staggered column (fig 19's world, paper section 4.3)")
+    };
     ModelInfo {
         model_name: "Formation".into(),
-        description: "Leader-follower formation (paper section 4.3, fig 19)".into(),
+        description,
         kind: ModelKind::Formation,
         variables,
         default_experiment: DefaultExperiment {
@@ -228,29 +354,80 @@ pub fn info() -> ModelInfo {
             stop_time: 120.0,
             step_size: scenario.dt,
         },
-        resources: vec![(RULES_FILE.into(), NAVIGATION_FCL.as_bytes().to_vec())],
+        resources: vec![
+            (RULES_FILE.into(), NAVIGATION_FCL.as_bytes().to_vec()),
+            (
+                FORMATION_RULES_FILE.into(),
+                FORMATION_FCL.as_bytes().to_vec(),
+            ),
+            (LAYOUT_FILE.into(), layout_json),
+        ],
         guid_seed: String::new(),
     }
 }
 
+/// Checks a follower count.
+pub fn check_followers(followers: usize) -> Result<usize, LayoutError> {
+    if (1..=MAX_FOLLOWERS).contains(&followers) {
+        Ok(followers)
+    } else {
+        Err(LayoutError::Followers(followers))
+    }
+}
+
+/// The metadata of the formation whose [`LAYOUT_FILE`] is in `dir`.
+pub fn from_resources(dir: &Path) -> Result<ModelInfo, LayoutError> {
+    let path = dir.join(LAYOUT_FILE);
+    let text = std::fs::read(&path).map_err(|source| LayoutError::Read {
+        path: path.clone(),
+        source,
+    })?;
+    let layout: Layout =
+        serde_json::from_slice(&text).map_err(|source| LayoutError::Json { path, source })?;
+    Ok(info_with(check_followers(layout.followers)?))
+}
+
+/// The number of followers of a Formation's metadata (its `follower[k].x` outputs).
+fn followers_in(info: &ModelInfo) -> usize {
+    info.variables
+        .iter()
+        .filter(|v| v.name.starts_with("follower[") && v.name.ends_with("].x"))
+        .count()
+}
+
 /// The Formation model.
 pub struct FormationModel {
+    resource_dir: Option<PathBuf>,
+    followers: usize,
     robots: Vec<RobotLayout>,
     sim: Option<Simulation>,
 }
 
 impl FormationModel {
-    /// A new, uninitialized model.
-    pub fn new(_ctx: &Context) -> Self {
-        let (_, robots) = layout(&fig19());
-        FormationModel { robots, sim: None }
+    /// A new, uninitialized model of `info` (made by [`info_with`]), reading
+    /// relative rule files from `ctx`'s resource directory.
+    pub fn new(ctx: &Context, info: &ModelInfo) -> Self {
+        let followers = followers_in(info);
+        let (_, robots) = layout(&formation_scenario(followers));
+        FormationModel {
+            resource_dir: ctx.resource_dir.clone(),
+            followers,
+            robots,
+            sim: None,
+        }
     }
 
     fn build(&self, v: &Values) -> Result<Simulation, ModelError> {
-        let mut scenario = fig19();
+        let err = |e: &dyn std::fmt::Display| ModelError::Error(e.to_string());
+        let dir = self.resource_dir.as_deref();
+        let (rules, origin) = load_rules(v.string(vr::RULES), dir).map_err(|e| err(&e))?;
+        let (c1, c1_origin) =
+            load_rules(v.string(vr::FORMATION_RULES), dir).map_err(|e| err(&e))?;
+        let mut scenario = formation_scenario(self.followers);
         scenario.target = [v.real(vr::TARGET_X), v.real(vr::TARGET_Y)];
-        scenario.obstacles = obstacles::parse(v.string(vr::OBSTACLES))
-            .map_err(|e| ModelError::Error(e.to_string()))?;
+        scenario.t_max = f64::INFINITY;
+        scenario.dt = check_period(v.real(vr::CONTROL_PERIOD)).map_err(|e| err(&e))?;
+        scenario.obstacles = obstacles::parse(v.string(vr::OBSTACLES)).map_err(|e| err(&e))?;
         for (spec, r) in scenario.robots.iter_mut().zip(&self.robots) {
             for (i, p) in START.iter().enumerate() {
                 (p.set)(spec, v.real(r.start + i as Vr));
@@ -261,8 +438,16 @@ impl FormationModel {
                     (p.set)(spec, v.real(base + i as Vr));
                 }
             }
+            spec.config.controller = ControllerSpec::Fuzzy {
+                rules: rules.clone(),
+                origin: origin.clone(),
+            };
+            if let Some(f) = spec.follower.as_mut() {
+                f.rules = c1.clone();
+                f.origin = c1_origin.clone();
+            }
         }
-        Simulation::new(&scenario, false).map_err(|e| ModelError::Error(e.to_string()))
+        Simulation::new(&scenario, false).map_err(|e| err(&e))
     }
 
     fn write(&self, v: &mut Values) {
@@ -277,6 +462,7 @@ impl FormationModel {
                 v_right: r.signals.v_right,
                 arrived: r.stats.arrived_at.is_some(),
                 collisions: r.stats.collisions() as i32,
+                arrival_time: r.stats.arrived_at.unwrap_or(-1.0),
                 mode: 0,
                 error: 0.0,
             };
@@ -294,7 +480,21 @@ impl FormationModel {
             }
         }
         let error = if n > 0 { (sum / n as f64).sqrt() } else { 0.0 };
-        write_outputs(VARIABLES, 0, &FormationOut { error }, v);
+        let arrival_time = sim.all_arrived().then(|| {
+            sim.robots
+                .iter()
+                .filter_map(|r| r.stats.arrived_at)
+                .fold(0.0, f64::max)
+        });
+        write_outputs(
+            VARIABLES,
+            0,
+            &FormationOut {
+                error,
+                arrival_time,
+            },
+            v,
+        );
     }
 }
 
@@ -305,12 +505,21 @@ impl Model for FormationModel {
         Ok(())
     }
 
-    fn do_step(&mut self, v: &mut Values, _: f64, h: f64, _: &mut Log) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, log: &mut Log) -> Result<(), ModelError> {
         let Some(sim) = &mut self.sim else {
             return Err(ModelError::Error("not initialized".into()));
         };
-        sim.dt = h;
-        sim.step();
+        let target = [v.real(vr::TARGET_X), v.real(vr::TARGET_Y)];
+        for r in sim.robots.iter_mut().filter(|r| r.follower.is_none()) {
+            r.target = target;
+        }
+        if advance(sim, h).finished_now {
+            log.event(format!(
+                "every robot arrived at t = {:.3} s (communication point {:.3} s); the formation stops",
+                sim.t,
+                t + h
+            ));
+        }
         self.write(v);
         Ok(())
     }

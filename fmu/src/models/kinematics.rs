@@ -29,6 +29,7 @@ crate::variables! {
         THETA = real("theta", |k| k.pose.theta).unit("rad").doc("Heading, from +y, clockwise positive, wrapped to (-pi, pi]"),
         DX = real("dx", |k| k.rates.dx).unit("cm/s").doc("dx/dt = v sin(theta), v = (v_left + v_right)/2 after clamping").depends(&[V_LEFT, V_RIGHT]),
         DY = real("dy", |k| k.rates.dy).unit("cm/s").doc("dy/dt = v cos(theta)").depends(&[V_LEFT, V_RIGHT]),
+        DTHETA = real("dtheta", |k| k.rates.dtheta).unit("rad/s").doc("dtheta/dt = (v_left - v_right)/wheel_base after clamping").depends(&[V_LEFT, V_RIGHT]),
     }
 }
 

@@ -9,6 +9,7 @@ pub mod fuzzy_controller;
 pub mod kinematics;
 pub mod memory_vars;
 pub mod obstacles;
+pub mod periodic;
 pub mod position_direction;
 pub mod robot_fmu;
 pub mod rules;

@@ -2,16 +2,24 @@
 //! kinematics), stepped by the same `robot::simulation::sim::Simulation` that `wmr simulate`
 //! runs, so both give the same trajectory.
 //!
+//! The controller runs at the fixed `control_period` whatever the master's
+//! communication step (see [`super::periodic`]); `target_x`, `target_y` are
+//! inputs, read at each period's start.
+//!
 //! Timing of the outputs at a communication point t: the pose (`x`, `y`,
-//! `theta`), `arrived`, `collisions`, `min_clearance` and `path_length` are at t;
-//! the signals (`e_*`, `m_*`, `delta_*`, `v_*`, `dx`, `dy`) are those of the step
-//! that ended at t, sensed at its start, exactly the row of the `wmr simulate`
+//! `theta`) is at t (inside a control period: on the held arc); `arrived`,
+//! `arrival_time`, `collisions`, `min_clearance` and `path_length` are at the
+//! last period boundary at or before t; the signals (`e_*`, `m_*`, `delta_*`,
+//! `v_*`, `dx`, `dy`, `dtheta`) are those of the control period that contains t
+//! (or ended at t), sensed at its start, exactly the row of the `wmr simulate`
 //! trace for that step. Before the first step they are sensed at the start pose
-//! with the wheels at rest.
+//! with the wheels at rest. After arrival the robot stands still and the wheel
+//! speeds and rates read 0.
 
 use super::defaults::{fig16, RULES_FILE};
 use super::memory_vars::{self, memory_params, FRONT_HOLD_DOC, RELEASE_DOC, SIDE_HOLD_DOC};
 use super::obstacles;
+use super::periodic::{advance, check_period};
 use super::rules::load_rules;
 use super::sim_state::{load_sim, save_sim, SimSnap};
 use crate::meta::info::{DefaultExperiment, ModelInfo, ModelKind};
@@ -57,11 +65,25 @@ fn radius() -> Value {
 fn max_wheel_speed() -> Value {
     Value::Real(KinematicsParams::default().max_wheel_speed)
 }
+fn control_period() -> Value {
+    Value::Real(fig16().dt)
+}
 fn sensor_range() -> Value {
     Value::Real(SensorSet::default().reach())
 }
 fn obstacles_fig16() -> Value {
     Value::String(obstacles::format(&fig16().obstacles))
+}
+
+/// Description of `control_period` (Robot and Formation).
+pub const CONTROL_PERIOD_DOC: &str = "Fixed period of the controller (the scenario dt); a communication step advances in whole periods, and a communication point inside one integrates the held wheel speeds up to it";
+
+/// Description of `arrival_time` (Robot and Formation).
+pub const ARRIVAL_TIME_DOC: &str = "Simulated time of arrival, a multiple of control_period whatever the communication step; -1 until arrived is true";
+
+/// `arrival_time` of `r`: the time of arrival, or -1 before it.
+pub fn arrival_time(r: &SimRobot) -> f64 {
+    r.stats.arrived_at.unwrap_or(-1.0)
 }
 
 /// A ray group (left, front, right) of `readings`.
@@ -76,8 +98,8 @@ crate::variables! {
         X0 = parameter("x0", Start::Computed(x0)).unit("cm").doc("Start x"),
         Y0 = parameter("y0", Start::Computed(y0)).unit("cm").doc("Start y"),
         THETA0 = parameter("theta0", Start::Computed(theta0)).unit("rad").doc("Start heading, from +y, clockwise positive"),
-        TARGET_X = parameter("target_x", Start::Computed(target_x)).unit("cm").doc("Target x"),
-        TARGET_Y = parameter("target_y", Start::Computed(target_y)).unit("cm").doc("Target y"),
+        TARGET_X = input("target_x", Start::Computed(target_x)).unit("cm").doc("Target x (read at each control period's start, so a master can move it)"),
+        TARGET_Y = input("target_y", Start::Computed(target_y)).unit("cm").doc("Target y (read at each control period's start)"),
         WHEEL_BASE = parameter("wheel_base", Start::Computed(wheel_base)).unit("cm").doc("Distance between the wheels, l"),
         RADIUS = parameter("radius", Start::Computed(radius)).unit("cm").doc("Body radius (collisions)"),
         SENSOR_RANGE = parameter("sensor_range", Start::Computed(sensor_range)).unit("cm").doc("Ray range"),
@@ -87,11 +109,13 @@ crate::variables! {
         SIDE_HOLD = parameter("side_hold", Start::Computed(memory_vars::side_hold)).unit("cm").doc(SIDE_HOLD_DOC),
         FRONT_HOLD = parameter("front_hold", Start::Computed(memory_vars::front_hold)).unit("cm").doc(FRONT_HOLD_DOC),
         RELEASE = parameter("release", Start::Computed(memory_vars::release)).doc(RELEASE_DOC),
+        CONTROL_PERIOD = parameter("control_period", Start::Computed(control_period)).unit("s").doc(CONTROL_PERIOD_DOC),
         X = real("x", |r| r.state.pose.x).unit("cm").doc("Position x"),
         Y = real("y", |r| r.state.pose.y).unit("cm").doc("Position y"),
         THETA = real("theta", |r| r.state.pose.theta).unit("rad").doc("Heading, from +y, clockwise positive, in (-pi, pi]"),
         DX = real("dx", |r| r.signals.rates.dx).unit("cm/s").doc("dx/dt during the last step"),
         DY = real("dy", |r| r.signals.rates.dy).unit("cm/s").doc("dy/dt during the last step"),
+        DTHETA = real("dtheta", |r| r.signals.rates.dtheta).unit("rad/s").doc("dtheta/dt = (v_left - v_right)/wheel_base during the last step"),
         E_LEFT = real("e_left", |r| group(r, &r.signals.raw, 0)).unit("cm").doc("Live left ray (theta - 30 deg) at the last step's start"),
         E_FRONT = real("e_front", |r| group(r, &r.signals.raw, 1)).unit("cm").doc("Live front ray at the last step's start"),
         E_RIGHT = real("e_right", |r| group(r, &r.signals.raw, 2)).unit("cm").doc("Live right ray (theta + 30 deg) at the last step's start"),
@@ -102,7 +126,8 @@ crate::variables! {
         DELTA_THETA = real("delta_theta", |r| r.signals.bearing.delta_theta).unit("rad").doc("Heading error at the last step's start"),
         V_LEFT = real("v_left", |r| r.signals.v_left).unit("cm/s").doc("Left wheel speed applied during the last step"),
         V_RIGHT = real("v_right", |r| r.signals.v_right).unit("cm/s").doc("Right wheel speed applied during the last step"),
-        ARRIVED = boolean("arrived", |r| r.stats.arrived_at.is_some()).doc("The centre has been within 5 cm of the target"),
+        ARRIVED = boolean("arrived", |r| r.stats.arrived_at.is_some()).doc("The centre has been within 5 cm of the target (latches; the robot then stops)"),
+        ARRIVAL_TIME = real("arrival_time", arrival_time).unit("s").doc(ARRIVAL_TIME_DOC),
         COLLISIONS = integer("collisions", |r| r.stats.collisions() as i32).doc("Collision events so far (a contact lasting several steps counts once)"),
         // +inf while there is nothing to clear (no obstacles), as in the simulation.
         MIN_CLEARANCE = real("min_clearance", |r| r.stats.min_clearance).unit("cm").doc("Smallest body-to-obstacle distance so far (+inf without obstacles)"),
@@ -166,6 +191,7 @@ impl RobotModel {
         let mut scenario = fig16();
         scenario.name = "Robot".into();
         scenario.t_max = f64::INFINITY;
+        scenario.dt = check_period(v.real(CONTROL_PERIOD)).map_err(|e| err(&e))?;
         scenario.target = [v.real(TARGET_X), v.real(TARGET_Y)];
         scenario.obstacles = segs;
         scenario.robots.truncate(1);
@@ -217,23 +243,22 @@ impl Model for RobotModel {
         let Some(sim) = &mut self.sim else {
             return Err(ModelError::Error("not initialized".into()));
         };
-        let before = (
-            sim.robots[0].stats.collisions(),
-            sim.robots[0].stats.arrived_at,
-        );
-        sim.dt = h;
-        sim.step();
+        let before = sim.robots[0].stats.collisions();
+        sim.robots[0].target = [v.real(vr::TARGET_X), v.real(vr::TARGET_Y)];
+        let step = advance(sim, h);
         let r = &sim.robots[0];
-        if r.stats.collisions() > before.0 {
+        if r.stats.collisions() > before {
             log.event(format!(
-                "collision at t = {:.3} s, ({:.2}, {:.2})",
-                t + h,
-                r.state.pose.x,
-                r.state.pose.y
+                "collision by t = {:.3} s, ({:.2}, {:.2})",
+                sim.t, r.state.pose.x, r.state.pose.y
             ));
         }
-        if before.1.is_none() && r.stats.arrived_at.is_some() {
-            log.event(format!("arrived at t = {:.3} s", t + h));
+        if step.finished_now {
+            log.event(format!(
+                "arrived at t = {:.3} s (communication point {:.3} s); the robot stops",
+                sim.t,
+                t + h
+            ));
         }
         self.write(v);
         Ok(())

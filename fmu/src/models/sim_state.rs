@@ -1,12 +1,12 @@
 //! The saved state of a `robot::sim::Simulation`: what changes while it runs
-//! (time, and per robot its state, statistics, signals, target and follower
-//! memory). A snapshot has the same size at any simulated time and is restored
+//! (time, the control period in progress, and per robot its state, statistics,
+//! signals, target and follower memory). A snapshot has the same size at any simulated time and is restored
 //! into a simulation freshly built from the same parameters, without replaying.
 
 use crate::model::StateError;
 use robot::control::formation::follower::FollowerMemory;
 use robot::simulation::fleet::RobotStats;
-use robot::simulation::sim::Simulation;
+use robot::simulation::sim::{Period, Simulation};
 use robot::vehicle::{RobotState, Signals};
 use serde::{Deserialize, Serialize};
 
@@ -26,6 +26,9 @@ pub struct SimSnap {
     t: f64,
     steps: u64,
     robots: Vec<RobotSnap>,
+    /// The control period in progress (a communication point inside a period).
+    #[serde(default)]
+    period: Option<Period>,
 }
 
 /// Saves what changes over time in `sim`.
@@ -33,6 +36,7 @@ pub fn save_sim(sim: &Simulation) -> SimSnap {
     SimSnap {
         t: sim.t,
         steps: sim.steps,
+        period: sim.period.clone(),
         robots: sim
             .robots
             .iter()
@@ -58,8 +62,17 @@ pub fn load_sim(sim: &mut Simulation, snap: SimSnap) -> Result<(), StateError> {
             expected: sim.robots.len(),
         });
     }
+    if let Some(p) = &snap.period {
+        if p.robots.len() != sim.robots.len() {
+            return Err(StateError::Robots {
+                found: p.robots.len(),
+                expected: sim.robots.len(),
+            });
+        }
+    }
     sim.t = snap.t;
     sim.steps = snap.steps;
+    sim.period = snap.period;
     for (r, s) in sim.robots.iter_mut().zip(snap.robots) {
         r.state = s.state;
         r.stats = s.stats;

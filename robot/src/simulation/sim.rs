@@ -15,12 +15,21 @@
 //!   [`crate::simulation::formation`], which also chooses each follower's controller).
 //!
 //! The run ends when every robot has arrived, or at `t_max`.
+//!
+//! A step is one control period of `dt`, and can be taken in parts (what an FMU
+//! does when its master's communication point falls inside a period):
+//! [`Simulation::begin_period`] runs the sensing and the controllers and holds
+//! their wheel speeds, [`Simulation::advance_within`] moves the robots part of
+//! the way along the held arcs, and [`Simulation::end_period`] completes the
+//! period from its start pose, so a step taken in parts ends bit-identical to
+//! [`Simulation::step`].
 
 use super::fleet::{trace_columns, RobotStats, SimRobot, Trace, ARRIVAL_RADIUS};
 use super::formation;
 use super::metrics::{FinalPose, Metrics, RobotMetrics};
 use super::scenario::{RobotSpec, Scenario};
 use super::SimError;
+use crate::blocks::kinematics::Pose;
 use crate::control::formation::Broadcast;
 use crate::vehicle::{Robot, RobotError};
 use crate::world::geometry::Disc;
@@ -43,8 +52,31 @@ pub struct Simulation {
     pub steps: u64,
     /// The robots.
     pub robots: Vec<SimRobot>,
+    /// The control period in progress: begun ([`Simulation::begin_period`]) and
+    /// not yet ended. `None` between steps.
+    pub period: Option<Period>,
     discs: Vec<Disc>,
     packets: Vec<Broadcast>,
+}
+
+/// A control period in progress: each robot's command, held over the period.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Period {
+    /// Seconds of the period already integrated (`0 ..= dt`).
+    pub elapsed: f64,
+    /// Per robot, in the simulation's order.
+    pub robots: Vec<Held>,
+}
+
+/// One robot's part of a [`Period`].
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Held {
+    /// The pose at the period's start.
+    pub start: Pose,
+    /// The held left wheel speed, cm/s.
+    pub v_left: f64,
+    /// The held right wheel speed, cm/s.
+    pub v_right: f64,
 }
 
 impl Simulation {
@@ -91,6 +123,7 @@ impl Simulation {
             t_max: scenario.t_max,
             t: 0.0,
             steps: 0,
+            period: None,
             discs: Vec::with_capacity(robots.len()),
             packets: Vec::with_capacity(robots.len()),
             robots,
@@ -109,12 +142,25 @@ impl Simulation {
         self.all_arrived() || self.t >= self.t_max - 1e-9 * self.dt
     }
 
-    /// Advances every robot by one step.
+    /// Advances every robot by one step: [`Simulation::begin_period`] then
+    /// [`Simulation::end_period`].
     pub fn step(&mut self) {
+        self.begin_period();
+        self.end_period();
+    }
+
+    /// Starts a step (a control period): every robot senses, runs its controller
+    /// and holds the wheel speeds it chose, at the current time. The robots do not
+    /// move yet. Does nothing while a period is already in progress.
+    pub fn begin_period(&mut self) {
+        if self.period.is_some() {
+            return;
+        }
         self.discs.clear();
         self.discs
             .extend(self.robots.iter().map(|r| r.robot.body(&r.state)));
         formation::broadcasts(self.t, self.steps, &self.robots, &mut self.packets);
+        let mut held = Vec::with_capacity(self.robots.len());
         for (i, r) in self.robots.iter_mut().enumerate() {
             if let Some(f) = &mut r.follower {
                 r.target = f.receive(self.t, self.packets[f.followed()], &r.state.pose);
@@ -138,8 +184,46 @@ impl Simulation {
             if let Some(trace) = &mut r.trace {
                 trace.push(self.t, &r.state.pose, &r.signals);
             }
+            held.push(Held {
+                start: r.state.pose,
+                v_left: vl,
+                v_right: vr,
+            });
+        }
+        self.period = Some(Period {
+            elapsed: 0.0,
+            robots: held,
+        });
+    }
+
+    /// Moves every robot to `elapsed` seconds (`0 <= elapsed <= dt`) into the
+    /// period in progress, along the exact arc of its held wheel speeds from the
+    /// period's start pose; statistics and controllers are untouched. Does nothing
+    /// when no period is in progress.
+    pub fn advance_within(&mut self, elapsed: f64) {
+        let Some(period) = &mut self.period else {
+            return;
+        };
+        let elapsed = elapsed.clamp(0.0, self.dt);
+        period.elapsed = elapsed;
+        for (r, h) in self.robots.iter_mut().zip(&period.robots) {
+            let k = &r.robot.config().kinematics;
+            r.state.pose = k.step(&h.start, h.v_left, h.v_right, elapsed);
+        }
+    }
+
+    /// Ends the period in progress (beginning one first if none is): every robot
+    /// moves the whole `dt` from the period's start pose, the time advances to
+    /// `steps · dt`, and the statistics are updated.
+    pub fn end_period(&mut self) {
+        self.begin_period();
+        let Some(period) = self.period.take() else {
+            return;
+        };
+        for (r, h) in self.robots.iter_mut().zip(&period.robots) {
+            r.state.pose = h.start;
             let before = r.state.pose.position();
-            r.robot.advance(&mut r.state, vl, vr, self.dt);
+            r.robot.advance(&mut r.state, h.v_left, h.v_right, self.dt);
             r.stats.path_length += (r.state.pose.position() - before).norm();
         }
         self.steps += 1;
