@@ -191,4 +191,60 @@ mod python {
         );
         assert!(text.contains("1 passed, 0 failed"), "{text}");
     }
+
+    #[test]
+    fn robot_fmu_in_fmpy_is_independent_of_the_communication_step_on_fig15() {
+        let fmu = packed().join("Robot.fmu");
+        let scenario = root().join("scenarios/fig15.toml");
+        let text = run_python(
+            "step_independence.py",
+            &["robot".as_ref(), fmu.as_os_str(), scenario.as_os_str()],
+        );
+        assert!(text.contains("1 passed, 0 failed"), "{text}");
+    }
+
+    #[test]
+    fn formation_fmu_in_fmpy_is_independent_of_the_communication_step_on_fig19() {
+        let fmu = packed().join("Formation.fmu");
+        let scenario = root().join("scenarios/fig19.toml");
+        let text = run_python(
+            "step_independence.py",
+            &["formation".as_ref(), fmu.as_os_str(), scenario.as_os_str()],
+        );
+        assert!(text.contains("1 passed, 0 failed"), "{text}");
+    }
+
+    #[test]
+    fn pack_with_three_followers_gives_a_formation_that_reaches_the_target() {
+        let d = scratch("followers3");
+        let out = Command::new(wmr())
+            .args(["pack", "--followers", "3", "--out"])
+            .arg(&d)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "wmr pack --followers 3 failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let fmu = d.join("Formation.fmu");
+        let scenario = root().join("scenarios/fig19.toml");
+        let text = run_python(
+            "step_independence.py",
+            &[
+                "formation".as_ref(),
+                fmu.as_os_str(),
+                scenario.as_os_str(),
+                "3".as_ref(),
+            ],
+        );
+        assert!(text.contains("follower[3]"), "{text}");
+        assert!(text.contains("1 passed, 0 failed"), "{text}");
+        let bad = Command::new(wmr())
+            .args(["pack", "--followers", "0", "--out"])
+            .arg(&d)
+            .output()
+            .unwrap();
+        assert!(!bad.status.success(), "--followers 0 must be refused");
+    }
 }
