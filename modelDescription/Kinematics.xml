@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Kinematics" guid="{5248512d-4f3f-8871-ef24-f7ede5ce3069}" description="Differential-drive kinematics (WMRD block): wheel speeds in, pose out" author="The wmr-fuzzy developers" version="0.1.0" copyright="Copyright (c) 2026 The wmr-fuzzy developers" license="MIT OR Apache-2.0" generationTool="wmr-fuzzy fmu-pack 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Kinematics" guid="{de917cbe-5f41-c96e-e72d-4ede75c6b692}" description="Differential-drive kinematics (WMRD block): wheel speeds in, pose out" author="The wmr-fuzzy developers" version="0.1.0" copyright="Copyright (c) 2026 The wmr-fuzzy developers" license="MIT OR Apache-2.0" generationTool="wmr-fuzzy fmu-pack 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Kinematics" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -67,6 +67,10 @@
     <ScalarVariable name="dy" valueReference="11" description="dy/dt = v cos(theta)" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm/s"/>
     </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="dtheta" valueReference="12" description="dtheta/dt = (v_left - v_right)/wheel_base after clamping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -75,6 +79,7 @@
       <Unknown index="10" dependencies="" dependenciesKind=""/>
       <Unknown index="11" dependencies="6 7" dependenciesKind="dependent dependent"/>
       <Unknown index="12" dependencies="6 7" dependenciesKind="dependent dependent"/>
+      <Unknown index="13" dependencies="6 7" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8"/>
@@ -82,6 +87,7 @@
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
+      <Unknown index="13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
