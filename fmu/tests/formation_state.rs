@@ -70,12 +70,10 @@ fn serialized_state_does_not_grow_and_restores_bit_identically_elsewhere() {
     let at_100 = serialized(&a);
     let (s10, s100) = (at_10.len() as f64, at_100.len() as f64);
     println!("Formation state: {s10} bytes after 10 s, {s100} bytes after 100 s");
-    // The snapshot holds no history, but the follower's copy of the leader's track
-    // (from 60 cm behind its place up to the leader, about 200-370 points) is real
-    // state whose length depends on the formation's situation: 17.2 kB at 10 s and
-    // 20.1 kB at 100 s with fig 19. A replay log is ten times larger at 100 s.
+    // The snapshot holds no history; the follower's copy of the leader's track is a
+    // ring of fixed capacity serialized whole, so only the numbers' digits vary.
     assert!(
-        (s100 - s10).abs() <= 0.25 * s10,
+        (s100 - s10).abs() <= 0.10 * s10,
         "state size {s10} B at 10 s, {s100} B at 100 s"
     );
 

@@ -14,17 +14,29 @@
 //! instead would make the target jump by a point spacing whenever rounding decides
 //! a tie (a leader at 10 cm/s moves exactly 0.5 cm per 0.05 s step), and a run would
 //! no longer be reproducible to the last digits from a slightly different step.
+//!
+//! The vertices sit in a ring of [`Trail::CAPACITY`] slots: a full ring forgets
+//! its oldest vertex for each new one. The serialized trail (part of the Formation
+//! FMU's state) is the whole ring, every slot as the 16 hex digits of its bits, so
+//! its size is the same at any time and a restore is exact.
+
+use std::collections::VecDeque;
 
 /// A recorded track.
-#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Default)]
 pub struct Trail {
-    /// `[x, y, s]`: position (cm) and arc length from the first point (cm).
-    points: Vec<[f64; 3]>,
+    /// `[x, y, s]`: position (cm) and arc length from the first point (cm); at
+    /// most [`Trail::CAPACITY`] of them.
+    points: VecDeque<[f64; 3]>,
     /// Index of the first vertex of the segment the follower was last placed on.
     cursor: usize,
 }
 
 impl Trail {
+    /// The most vertices kept: 512 cm of track at 0.5 cm a vertex (10 cm/s at
+    /// 0.05 s steps), while a follower keeps only 60 cm behind its place plus the
+    /// track up to the followed robot (200-370 vertices in the scenarios).
+    pub const CAPACITY: usize = 1024;
     /// A pose closer than this to the last vertex adds no vertex, cm.
     pub const MIN_SPACING_CM: f64 = 1e-6;
     /// How far along the track the pursuit point lies, cm.
@@ -35,16 +47,24 @@ impl Trail {
     const SEARCH_AHEAD_CM: f64 = 300.0;
 
     /// Records the followed robot at `p` (cm).
+    /// A full ring forgets its oldest vertex first.
     pub fn record(&mut self, p: [f64; 2]) {
-        match self.points.last() {
-            None => self.points.push([p[0], p[1], 0.0]),
+        let v = match self.points.back() {
+            None => [p[0], p[1], 0.0],
             Some(l) => {
                 let d = (p[0] - l[0]).hypot(p[1] - l[1]);
                 if d >= Self::MIN_SPACING_CM {
-                    self.points.push([p[0], p[1], l[2] + d]);
+                    [p[0], p[1], l[2] + d]
+                } else {
+                    return;
                 }
             }
+        };
+        if self.points.len() == Self::CAPACITY {
+            self.points.pop_front();
+            self.cursor = self.cursor.saturating_sub(1);
         }
+        self.points.push_back(v);
     }
 
     /// Number of vertices kept.
@@ -87,8 +107,9 @@ impl Trail {
         let (_, k, t) = best;
         let s_near = self.points[k][2] + t * (self.points[k + 1][2] - self.points[k][2]);
         self.cursor = k;
-        let drop = self.points[..self.cursor]
-            .iter()
+        let drop = self
+            .points
+            .range(..self.cursor)
             .take_while(|p| p[2] < s_near - Self::KEEP_BEHIND_CM)
             .count();
         if drop > 0 {
@@ -120,9 +141,75 @@ impl Trail {
     /// that has caught up waits on the track). `None` when nothing is recorded.
     pub fn pursuit(&mut self, own: [f64; 2], gap_cm: f64) -> Option<[f64; 2]> {
         let s_near = self.locate(own)?;
-        let end = self.points.last()?[2];
+        let end = self.points.back()?[2];
         let want = (s_near + Self::LOOKAHEAD_CM).min(end - gap_cm).max(s_near);
         Some(self.point_at(want))
+    }
+}
+
+/// The serialized form of a [`Trail`]: the whole ring, so that its size does
+/// not depend on how many vertices are kept.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Ring {
+    cursor: usize,
+    len: usize,
+    /// Every slot's `x`, `y`, `s` as 16 hex digits of its bits, the kept vertices
+    /// first (oldest first), the unused slots as zeros.
+    slots: String,
+}
+
+/// Hex digits of one slot.
+const SLOT_DIGITS: usize = 3 * 16;
+
+impl serde::Serialize for Trail {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use std::fmt::Write as _;
+        let mut slots = String::with_capacity(Self::CAPACITY * SLOT_DIGITS);
+        let unused = [0.0; 3];
+        let all = self.points.iter().chain(std::iter::repeat(&unused));
+        for v in all.take(Self::CAPACITY) {
+            for x in v {
+                write!(slots, "{:016x}", x.to_bits()).expect("writing to a String");
+            }
+        }
+        Ring {
+            cursor: self.cursor,
+            len: self.points.len(),
+            slots,
+        }
+        .serialize(serializer)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Trail {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Trail, D::Error> {
+        use serde::de::Error as _;
+        let r = Ring::deserialize(deserializer)?;
+        if r.len > Self::CAPACITY
+            || r.cursor >= r.len.max(1)
+            || r.slots.len() != Self::CAPACITY * SLOT_DIGITS
+            || !r.slots.is_ascii()
+        {
+            return Err(D::Error::custom(format!(
+                "a trail ring of {} slots with {} vertices, cursor {} and {} hex digits",
+                Self::CAPACITY,
+                r.len,
+                r.cursor,
+                r.slots.len()
+            )));
+        }
+        let number = |i: usize| {
+            u64::from_str_radix(&r.slots[16 * i..16 * (i + 1)], 16)
+                .map(f64::from_bits)
+                .map_err(|e| D::Error::custom(format!("trail slot {}: {e}", i / 3)))
+        };
+        let points = (0..r.len)
+            .map(|k| Ok([number(3 * k)?, number(3 * k + 1)?, number(3 * k + 2)?]))
+            .collect::<Result<VecDeque<_>, D::Error>>()?;
+        Ok(Trail {
+            points,
+            cursor: r.cursor,
+        })
     }
 }
 
@@ -201,5 +288,26 @@ mod tests {
         // The place is the projection, between vertices too.
         let s = t.locate([3.0, 50.04]).unwrap();
         assert!((s - 50.04).abs() < 1e-9, "{s}");
+    }
+
+    #[test]
+    fn a_full_ring_forgets_the_oldest_and_serializes_to_one_size() {
+        let mut t = Trail::default();
+        let size = |t: &Trail| serde_json::to_string(t).unwrap().len();
+        let empty = size(&t);
+        for k in 0..Trail::CAPACITY + 10 {
+            t.record([0.0, k as f64]);
+        }
+        assert_eq!(t.len(), Trail::CAPACITY);
+        assert_eq!(t.points[0], [0.0, 10.0, 10.0]);
+        // The follower is placed on the kept part (it was never placed before).
+        let s = t.locate([1.0, 500.25]).unwrap();
+        assert!((s - 500.25).abs() < 1e-9, "{s}");
+        let back: Trail = serde_json::from_str(&serde_json::to_string(&t).unwrap()).unwrap();
+        assert_eq!(back.points, t.points);
+        assert_eq!(back.cursor, t.cursor);
+        // Only the cursor's digits and the count's may differ in length.
+        assert!(size(&t).abs_diff(empty) <= 6, "{} {empty}", size(&t));
+        assert!(serde_json::from_str::<Trail>(r#"{"cursor":0,"len":2,"slots":"00"}"#).is_err());
     }
 }
