@@ -3,6 +3,9 @@
 //! diagnostics. Python is `$WMR_PYTHON`, else `<workspace>/.venv/bin/python`
 //! (`bash scripts/setup.sh` makes it); a missing Python fails the test.
 
+#[path = "../../test-support/python.rs"]
+mod runner;
+
 /// In a module of its own so that `scripts/test.sh` runs this slow suite as a
 /// step of its own (`-- python::`) and skips it in the main run.
 mod python {
@@ -10,31 +13,8 @@ mod python {
     use std::path::{Path, PathBuf};
     use std::process::Command;
 
-    fn root() -> PathBuf {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .parent()
-            .expect("workspace root")
-            .to_path_buf()
-    }
-
     fn fcl() -> &'static str {
         env!("CARGO_BIN_EXE_fcl")
-    }
-
-    fn python() -> PathBuf {
-        let py = std::env::var_os("WMR_PYTHON")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root().join(".venv/bin/python"));
-        let ok = Command::new(&py)
-            .args(["-c", "import fmpy"])
-            .status()
-            .is_ok_and(|s| s.success());
-        assert!(
-            ok,
-            "{} cannot import fmpy: run `bash scripts/setup.sh` (or set WMR_PYTHON)",
-            py.display()
-        );
-        py
     }
 
     /// A fresh scratch directory for one test.
@@ -46,19 +26,7 @@ mod python {
     }
 
     fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
-        let out = Command::new(python())
-            .arg(root().join("tests/python").join(script))
-            .args(args)
-            .output()
-            .unwrap();
-        let text = format!(
-            "{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
-        println!("{text}");
-        assert!(out.status.success(), "{script} failed:\n{text}");
-        text
+        super::runner::run_python(&["fmpy"], script, args)
     }
 
     #[test]

@@ -4,38 +4,17 @@
 //! Python is `$WMR_PYTHON`, else `<workspace>/.venv/bin/python`. A missing
 //! Python or package fails the tests (it does not skip them).
 
+#[path = "../../test-support/python.rs"]
+mod runner;
+
 /// In a module of its own so that `scripts/test.sh` runs this slow suite as a
 /// step of its own (`-- python::`) and skips it in the main run.
 mod python {
 
+    use super::runner::root;
     use std::path::{Path, PathBuf};
     use std::process::Command;
     use std::sync::OnceLock;
-
-    fn root() -> PathBuf {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .parent()
-            .expect("workspace root")
-            .to_path_buf()
-    }
-
-    fn python() -> PathBuf {
-        let py = std::env::var_os("WMR_PYTHON")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root().join(".venv/bin/python"));
-        let ok = Command::new(&py)
-            .args(["-c", "import fmpy, fmu_manipulation_toolbox"])
-            .status()
-            .map(|s| s.success())
-            .unwrap_or(false);
-        assert!(
-            ok,
-            "{} cannot import fmpy and fmu_manipulation_toolbox: run `bash scripts/setup.sh` \
-         (or set WMR_PYTHON)",
-            py.display()
-        );
-        py
-    }
 
     fn wmr() -> &'static str {
         env!("CARGO_BIN_EXE_wmr")
@@ -69,19 +48,7 @@ mod python {
     }
 
     fn run_python(script: &str, args: &[&std::ffi::OsStr]) -> String {
-        let out = Command::new(python())
-            .arg(root().join("tests/python").join(script))
-            .args(args)
-            .output()
-            .unwrap();
-        let text = format!(
-            "{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
-        println!("{text}");
-        assert!(out.status.success(), "{script} failed:\n{text}");
-        text
+        super::runner::run_python(&["fmpy", "fmu_manipulation_toolbox"], script, args)
     }
 
     /// The models `wmr pack` writes (Robot, Formation, Kinematics, DistanceSensor,

@@ -36,7 +36,7 @@
 
 use super::comments::{Anchor, Placement, Setting, VarKindKey};
 use super::iec::header;
-use super::number::number;
+use super::number::{number, shape_text, with_height};
 use super::writer::{CommentStyle, Writer};
 use crate::diag::Diagnostic;
 use crate::model::{
@@ -71,6 +71,8 @@ enum Unwritable {
     Singleton(String),
     #[error("fuzzylite has no weighted singletons (SINGLETONS) for `{0}`")]
     Singletons(String),
+    #[error("fuzzylite has no shape for the term `{0}`")]
+    Shape(String),
     #[error("fuzzylite's Function cannot hold the number {}", number(*.0))]
     NonFinite(f64),
     #[error("fuzzylite's Function has no function `{0}`")]
@@ -367,7 +369,7 @@ fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, Unwrit
     if term.height != 1.0 && !supports_height {
         return Err(Unwritable::Height(name.clone()));
     }
-    let mut text = match &term.mf {
+    let text = match &term.mf {
         Membership::Points(points) => points
             .iter()
             .map(|&(x, y)| format!("({}, {})", number(x), number(y)))
@@ -385,22 +387,13 @@ fn term_text(term: &Term, method: Option<DefuzzMethod>) -> Result<String, Unwrit
         }
         Membership::Constant(value) => number(*value),
         mf => {
-            let (class, params) = mf
-                .fuzzylite_form()
-                .expect("every other shape has a fuzzylite name");
-            let mut text = class.to_string();
-            for p in params {
-                text.push(' ');
-                text.push_str(&number(p));
-            }
-            text
+            let Some((class, params)) = mf.fuzzylite_form() else {
+                return Err(Unwritable::Shape(name.clone()));
+            };
+            return Ok(shape_text(class, &params, term.height));
         }
     };
-    if term.height != 1.0 {
-        text.push(' ');
-        text.push_str(&number(term.height));
-    }
-    Ok(text)
+    Ok(with_height(text, term.height))
 }
 
 /// Writes an expression the way fuzzylite's `Function` parses it: every compound

@@ -1,7 +1,7 @@
 //! The canonical IEC writer. See the parent module for the canonical form.
 
 use super::comments::{Anchor, Placement, Setting, VarKindKey};
-use super::number::number;
+use super::number::{number, shape_text, with_height};
 use super::writer::{CommentStyle, Writer};
 use crate::model::{
     Antecedent, Conclusion, FclFile, FunctionBlock, Membership, Proposition, Rule, RuleBlock, Term,
@@ -208,37 +208,23 @@ fn membership(term: &Term) -> String {
             .collect::<Vec<_>>()
             .join(" ")
     };
-    let mut text = match &term.mf {
+    let text = match &term.mf {
         // A point list has no height parameter; fuzzylite's Discrete is the same
         // function with one.
         Membership::Points(points) if term.height != 1.0 => {
-            let flat: Vec<String> = points
-                .iter()
-                .flat_map(|&(x, y)| [number(x), number(y)])
-                .collect();
-            format!("Discrete {}", flat.join(" "))
+            let flat: Vec<f64> = points.iter().flat_map(|&(x, y)| [x, y]).collect();
+            return shape_text("Discrete", &flat, term.height);
         }
         Membership::Points(points) => pairs(points),
         Membership::Singleton(x) => number(*x),
         Membership::Singletons(points) => format!("SINGLETONS {}", pairs(points)),
         Membership::Function { text, .. } => format!("FUNCTION {text}"),
         mf => {
-            let (name, params) = mf
-                .fuzzylite_form()
-                .expect("every other shape has a fuzzylite name");
-            let mut text = name.to_string();
-            for p in params {
-                text.push(' ');
-                text.push_str(&number(p));
-            }
-            text
+            let (word, params) = mf.spelling().expect("every other shape has a spelling");
+            return shape_text(word, &params, term.height);
         }
     };
-    if term.height != 1.0 {
-        text.push(' ');
-        text.push_str(&number(term.height));
-    }
-    text
+    with_height(text, term.height)
 }
 
 fn write_rule_block(w: &mut Writer, b: usize, r: usize, rb: &RuleBlock) {

@@ -1,4 +1,5 @@
-//! Numbers written so that they read back to the identical `f64`.
+//! Numbers written so that they read back to the identical `f64`, and the
+//! `WORD p1 p2 … [height]` text of a shape that both writers use.
 
 /// The shortest decimal text that parses back to exactly `x`.
 ///
@@ -19,4 +20,23 @@ pub fn number(x: f64) -> String {
     } else {
         format!("{x:e}")
     }
+}
+
+/// A shape written `word p1 p2 …`, followed by its height when that is not 1.
+pub fn shape_text(word: &str, params: &[f64], height: f64) -> String {
+    let mut text = word.to_string();
+    for &p in params {
+        text.push(' ');
+        text.push_str(&number(p));
+    }
+    with_height(text, height)
+}
+
+/// `text` followed by ` height` when the height is not 1.
+pub fn with_height(mut text: String, height: f64) -> String {
+    if height != 1.0 {
+        text.push(' ');
+        text.push_str(&number(height));
+    }
+    text
 }

@@ -1,4 +1,4 @@
-//! The one table of FCL words: every membership shape, T-norm, S-norm,
+//! The one table of FCL words: every keyword, membership shape, T-norm, S-norm,
 //! activation, defuzzifier and hedge has one row, with its words in each dialect
 //! (IEC / jFuzzyLogic and fuzzylite), its model variant and its parameters. The
 //! parser, the validator and both writers read these rows; adding a shape or an
@@ -15,6 +15,7 @@
 //! ```
 
 pub mod builtins;
+pub mod keywords;
 pub mod operators;
 pub mod shapes;
 pub mod suggest;

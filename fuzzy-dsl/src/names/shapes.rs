@@ -46,6 +46,8 @@ pub struct Spelling {
     pub params: &'static str,
     /// The written parameters in model order (the identity for most spellings).
     pub to_model: fn([f64; 4]) -> [f64; 4],
+    /// The inverse of [`Spelling::to_model`]: model order to written order.
+    pub from_model: fn([f64; 4]) -> [f64; 4],
 }
 
 /// One membership shape.
@@ -74,6 +76,7 @@ const fn spelled(word: &'static str, params: &'static str) -> Option<Spelling> {
         word,
         params,
         to_model: same,
+        from_model: same,
     })
 }
 
@@ -151,6 +154,7 @@ pub const SHAPES: &[ShapeRow] = &[
             word: "GBELL",
             params: "width slope center",
             to_model: |[w, s, c, _]| [c, w, s, 0.0],
+            from_model: |[c, w, s, _]| [w, s, c, 0.0],
         }),
         spelled("Bell", "center width slope"),
     ),
@@ -163,6 +167,7 @@ pub const SHAPES: &[ShapeRow] = &[
             word: "COSINE",
             params: "half-width center",
             to_model: |[h, c, _, _]| [c, 2.0 * h, 0.0, 0.0],
+            from_model: |[c, w, _, _]| [w / 2.0, c, 0.0, 0.0],
         }),
         spelled("Cosine", "center width"),
     ),
@@ -180,6 +185,7 @@ pub const SHAPES: &[ShapeRow] = &[
             word: "SIGM",
             params: "gain center",
             to_model: |[g, c, _, _]| [c, g, 0.0, 0.0],
+            from_model: |[c, g, _, _]| [g, c, 0.0, 0.0],
         }),
         spelled("Sigmoid", "inflection slope"),
     ),
@@ -191,6 +197,7 @@ pub const SHAPES: &[ShapeRow] = &[
             word: "DSIGM",
             params: "gain1 center1 gain2 center2",
             to_model: |[g1, c1, g2, c2]| [c1, g1, g2, c2],
+            from_model: |[c1, g1, g2, c2]| [g1, c1, g2, c2],
         }),
         spelled("SigmoidDifference", "left rising falling right"),
     ),
@@ -519,6 +526,21 @@ impl Membership {
         let word = row(kind).fuzzylite?.word;
         Some((word, self.params()))
     }
+
+    /// The word and written parameters a writer uses: the fuzzylite spelling
+    /// ([`Membership::fuzzylite_form`]) when there is one, else the fixed-length
+    /// IEC / jFuzzyLogic spelling in its own parameter order; `None` for the
+    /// forms with a syntax of their own (point lists, singletons, functions).
+    pub fn spelling(&self) -> Option<(&'static str, Vec<f64>)> {
+        if let Some(form) = self.fuzzylite_form() {
+            return Some(form);
+        }
+        let r = row(self.kind());
+        let (spelling, n) = (r.jfuzzylogic?, r.count?);
+        let mut p = [0.0; 4];
+        p[..n].copy_from_slice(&self.params());
+        Some((spelling.word, (spelling.from_model)(p)[..n].to_vec()))
+    }
 }
 
 #[cfg(test)]
@@ -589,6 +611,20 @@ mod tests {
         assert_eq!(words[10..13], ["Triangle", "Trapezoid", "Rectangle"]);
         assert_eq!(words[words.len() - 3..], ["Discrete", "Linear", "Function"]);
         assert_eq!(words.len(), 31);
+    }
+
+    #[test]
+    fn every_spelling_maps_back_to_its_written_order() {
+        for r in SHAPES {
+            let n = r.count.unwrap_or(0).min(4);
+            for s in r.jfuzzylogic.iter().chain(&r.fuzzylite) {
+                let mut written = [0.0; 4];
+                for (i, w) in written.iter_mut().enumerate().take(n) {
+                    *w = 2.0 + i as f64;
+                }
+                assert_eq!((s.from_model)((s.to_model)(written)), written, "{}", s.word);
+            }
+        }
     }
 
     #[test]

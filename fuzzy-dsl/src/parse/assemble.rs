@@ -629,34 +629,6 @@ fn empty_defuzzify() -> Defuzzify {
     }
 }
 
-/// Every statement keyword (when the context is unknown).
-pub(crate) const ALL_STATEMENTS: &[&str] = &[
-    "FUNCTION_BLOCK",
-    "END_FUNCTION_BLOCK",
-    "VAR_INPUT",
-    "VAR_OUTPUT",
-    "VAR",
-    "END_VAR",
-    "FUZZIFY",
-    "END_FUZZIFY",
-    "DEFUZZIFY",
-    "END_DEFUZZIFY",
-    "RULEBLOCK",
-    "END_RULEBLOCK",
-    "OPTION",
-    "TERM",
-    "RANGE",
-    "METHOD",
-    "DEFAULT",
-    "ACCU",
-    "ACT",
-    "AND",
-    "OR",
-    "ENABLED",
-    "LOCK",
-    "RULE",
-];
-
 impl Assembler<'_> {
     /// The statement keywords that may come next, for "expected …" messages.
     pub fn expected_here(&self) -> &'static [&'static str] {

@@ -67,7 +67,7 @@ fn parse_with(src: &str, pass: Pass) -> Result<FclFile, Vec<Diagnostic>> {
                 src,
                 trivia: &trivia,
                 base: 0,
-                statements: assemble::ALL_STATEMENTS,
+                statements: crate::names::keywords::statements(),
             };
             diags.push(expected::diagnose(&e, &cx));
         }

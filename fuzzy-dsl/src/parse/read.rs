@@ -6,10 +6,9 @@
 use super::assemble::Assembler;
 use crate::diag::Diagnostic;
 use crate::model::{Membership, Span, Term};
+use crate::names::keywords;
 use crate::names::suggest::best;
-use crate::syntax::boundary::{
-    chunk_end, next_char, resync, statement_limit, unknown_word, STARTERS,
-};
+use crate::syntax::boundary::{chunk_end, next_char, resync, statement_limit, unknown_word};
 use crate::syntax::direct;
 use crate::syntax::expected::{self, Context};
 use crate::syntax::grammar::{FclParser, Rule};
@@ -226,7 +225,7 @@ fn keyword_like(src: &str, pos: usize, asm: &Assembler) -> Option<&'static str> 
         .copied()
         .filter(|k| !k.contains(' '))
         .collect();
-    candidates.extend(STARTERS.iter().copied().filter(|k| *k != "OPTIONS"));
+    candidates.extend(keywords::statement_suggestions());
     best(tok, &candidates)
 }
 

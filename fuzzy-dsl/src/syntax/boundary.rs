@@ -4,33 +4,7 @@
 
 use super::tokens::token_at;
 use super::trivia::Trivia;
-
-/// Words that start a statement when they begin a line.
-pub(crate) const STARTERS: &[&str] = &[
-    "FUNCTION_BLOCK",
-    "END_FUNCTION_BLOCK",
-    "VAR_INPUT",
-    "VAR_OUTPUT",
-    "VAR",
-    "END_VAR",
-    "FUZZIFY",
-    "END_FUZZIFY",
-    "DEFUZZIFY",
-    "END_DEFUZZIFY",
-    "RULEBLOCK",
-    "END_RULEBLOCK",
-    "OPTION",
-    "OPTIONS",
-    "TERM",
-    "RANGE",
-    "METHOD",
-    "DEFAULT",
-    "ACCU",
-    "ACT",
-    "ENABLED",
-    "LOCK",
-    "RULE",
-];
+use crate::names::keywords;
 
 /// Bytes of source per pest call in the fast pass: small enough that the token
 /// queue stays in cache while it is lowered, large enough to amortise the call.
@@ -106,7 +80,7 @@ fn starts_statement(src: &str, p: usize, in_var: bool) -> bool {
         return false;
     };
     let rest = src[p + tok.len()..].trim_start();
-    if STARTERS.iter().any(|k| k.eq_ignore_ascii_case(tok)) {
+    if keywords::starts_statement(tok) {
         return true;
     }
     if tok.eq_ignore_ascii_case("AND") || tok.eq_ignore_ascii_case("OR") {
@@ -121,11 +95,7 @@ fn starts_statement(src: &str, p: usize, in_var: bool) -> bool {
 pub(crate) fn unknown_word(src: &str, pos: usize) -> Option<&str> {
     let tok = token_at(src, pos)?;
     let word = tok.starts_with(|c: char| c.is_alphabetic() || c == '_');
-    let keyword = STARTERS
-        .iter()
-        .chain(["AND", "OR"].iter())
-        .any(|k| k.eq_ignore_ascii_case(tok));
-    (word && !keyword).then_some(tok)
+    (word && !keywords::is_statement_word(tok)).then_some(tok)
 }
 
 /// The position just after the character at `pos`.

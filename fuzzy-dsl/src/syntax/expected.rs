@@ -5,6 +5,7 @@ use super::tokens::{token_at, token_before};
 use super::trivia::Trivia;
 use crate::diag::Diagnostic;
 use crate::model::{Hedge, Span};
+use crate::names::keywords::is_keyword;
 use crate::names::operators::HEDGES;
 use crate::names::suggest::did_you_mean;
 use crate::span::line_col;
@@ -276,7 +277,7 @@ fn expected_words(
     let mut phrases: Vec<String> = Vec::new();
     // After a complete `x IS t`, pest also offers more words (hedges before a
     // term); they are never what the user missed.
-    let continues = prev.is_some_and(|p| is_word(p) && !KEYWORDS.contains(&prev_kw));
+    let continues = prev.is_some_and(|p| is_word(p) && !is_keyword(prev_kw));
     for r in positives {
         // `x IS NOT t`: NOT is optional there; the missing piece is the term.
         if matches!(r, R::k_not | R::hedge) && positives.contains(&R::term_ident) {
@@ -440,51 +441,14 @@ fn is_hedge(t: &str) -> bool {
         .any(|h| h.eq_ignore_ascii_case(t))
 }
 
-fn is_keyword(t: &str) -> bool {
-    KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(t))
-}
-
 fn is_word(t: &str) -> bool {
     t.starts_with(|c: char| c.is_alphabetic() || c == '_')
 }
 
-const KEYWORDS: &[&str] = &[
-    "FUNCTION_BLOCK",
-    "END_FUNCTION_BLOCK",
-    "VAR_INPUT",
-    "VAR_OUTPUT",
-    "VAR",
-    "END_VAR",
-    "FUZZIFY",
-    "END_FUZZIFY",
-    "DEFUZZIFY",
-    "END_DEFUZZIFY",
-    "RULEBLOCK",
-    "END_RULEBLOCK",
-    "TERM",
-    "RANGE",
-    "METHOD",
-    "DEFAULT",
-    "ACCU",
-    "ACT",
-    "AND",
-    "OR",
-    "NOT",
-    "IF",
-    "THEN",
-    "IS",
-    "WITH",
-    "RULE",
-    "ENABLED",
-    "LOCK",
-    "OPTION",
-    "END_OPTION",
-];
-
 /// How a previous token reads in a message: keywords bare, anything else quoted.
 fn show(prev: Option<&str>) -> String {
     match prev {
-        Some(p) if KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(p)) => p.to_ascii_uppercase(),
+        Some(p) if is_keyword(p) => p.to_ascii_uppercase(),
         Some(p) => format!("`{p}`"),
         None => String::new(),
     }

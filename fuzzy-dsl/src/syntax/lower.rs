@@ -516,9 +516,20 @@ impl Lower {
 
     /// An expression and the depth of its tree (checked against [`MAX_DEPTH`]).
     fn expr_depth(&mut self, p: P) -> Option<(FnExpr, usize)> {
+        self.guarded(p, Self::expr_inner)
+    }
+
+    /// `inner` on `p` inside the recursion guard: `None` past the nesting limit,
+    /// and an error for a tree deeper than [`MAX_DEPTH`] (expressions and rule
+    /// conditions alike).
+    fn guarded<T>(
+        &mut self,
+        p: P,
+        inner: impl FnOnce(&mut Self, P) -> Option<(T, usize)>,
+    ) -> Option<(T, usize)> {
         let ok = self.enter(&p);
         let at = self.span(&p);
-        let r = if ok { self.expr_inner(p) } else { None };
+        let r = if ok { inner(self, p) } else { None };
         self.calls -= 1;
         match r {
             Some((_, d)) if d > MAX_DEPTH => {
@@ -684,17 +695,7 @@ impl Lower {
 
     /// A condition and the depth of its tree (checked against [`MAX_DEPTH`]).
     fn condition_depth(&mut self, p: P) -> Option<(Antecedent, usize)> {
-        let ok = self.enter(&p);
-        let at = self.span(&p);
-        let r = if ok { self.condition_inner(p) } else { None };
-        self.calls -= 1;
-        match r {
-            Some((_, d)) if d > MAX_DEPTH => {
-                self.too_deep(at);
-                None
-            }
-            r => r,
-        }
+        self.guarded(p, Self::condition_inner)
     }
 
     /// `operand (AND|OR operand)*`, each operand `NOT* (( condition ) | proposition)`:
