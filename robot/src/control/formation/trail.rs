@@ -300,9 +300,9 @@ mod tests {
         }
         assert_eq!(t.len(), Trail::CAPACITY);
         assert_eq!(t.points[0], [0.0, 10.0, 10.0]);
-        // The follower is placed on the kept part (it was never placed before).
-        let s = t.locate([1.0, 500.25]).unwrap();
-        assert!((s - 500.25).abs() < 1e-9, "{s}");
+        // The follower is placed on the kept part (within 300 cm of the oldest vertex).
+        let s = t.locate([1.0, 250.25]).unwrap();
+        assert!((s - 250.25).abs() < 1e-9, "{s}");
         let back: Trail = serde_json::from_str(&serde_json::to_string(&t).unwrap()).unwrap();
         assert_eq!(back.points, t.points);
         assert_eq!(back.cursor, t.cursor);
