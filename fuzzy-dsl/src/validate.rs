@@ -12,6 +12,7 @@ use crate::model::{
     VarKind, Variable,
 };
 use crate::names::operators;
+use crate::names::shapes::{row, shown as num};
 use crate::names::suggest::did_you_mean;
 use std::collections::{HashMap, HashSet};
 use std::hash::{BuildHasherDefault, Hasher};
@@ -80,90 +81,19 @@ pub fn universe(v: &Variable) -> Option<(f64, f64)> {
 /// Where a membership function is (practically) non-zero, as jFuzzyLogic
 /// estimates it; `None` for shapes it has no estimate for.
 fn estimated_support(mf: &Membership) -> Option<(f64, f64)> {
-    if let Some(s) = support(mf) {
-        return Some(s);
-    }
-    let around = |c: f64, d: f64| Some((c - d.abs(), c + d.abs()));
-    let hull = |a: Option<(f64, f64)>, b: Option<(f64, f64)>| {
-        let (a, b) = (a?, b?);
-        Some((a.0.min(b.0), a.1.max(b.1)))
-    };
-    match *mf {
-        Membership::Gaussian { mean, sigma } => around(mean, 4.0 * sigma),
-        Membership::GaussianProduct {
-            mean_a,
-            sigma_a,
-            mean_b,
-            sigma_b,
-        } => hull(around(mean_a, 4.0 * sigma_a), around(mean_b, 4.0 * sigma_b)),
-        Membership::Bell {
-            center,
-            width,
-            slope,
-        } => around(center, 999f64.powf(1.0 / (2.0 * slope)) * width),
-        Membership::Sigmoid { inflection, slope } => around(inflection, 9.0 / slope),
-        Membership::SigmoidDifference {
-            left,
-            rising,
-            falling,
-            right,
-        } => hull(around(left, 9.0 / rising), around(right, 9.0 / falling)),
-        _ => None,
-    }
+    support(mf).or_else(|| (row(mf.kind()).facts.estimate)(&mf.params()))
 }
 
 /// The closed interval outside which a membership function is 0 (or, for point
 /// lists, the span of the points); `None` when it reaches infinity.
 fn support(mf: &Membership) -> Option<(f64, f64)> {
-    let span = |pts: &[(f64, f64)]| {
-        let lo = pts.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
-        let hi = pts.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
-        Some((lo, hi))
-    };
-    match *mf {
-        Membership::Points(ref p) | Membership::Singletons(ref p) | Membership::Discrete(ref p) => {
-            span(p)
-        }
-        Membership::Singleton(x) => Some((x, x)),
-        Membership::Triangle { a, c, .. } => Some((a, c)),
-        Membership::Trapezoid { a, d, .. } | Membership::PiShape { a, d, .. } => Some((a, d)),
-        Membership::Rectangle { start, end } => Some((start.min(end), start.max(end))),
-        Membership::Cosine { center, width } => Some((center - width / 2.0, center + width / 2.0)),
-        _ => None,
-    }
+    (row(mf.kind()).facts.support)(&mf.params())
 }
 
 /// Where a membership function is largest (a point or an interval), for the
 /// "term outside its RANGE" warning; `None` for shapes without a natural peak.
 fn core(t: &Term) -> Option<(f64, f64)> {
-    let at = |x: f64| Some((x, x));
-    let peak = |pts: &[(f64, f64)]| {
-        let m = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-        let xs = pts.iter().filter(|p| p.1 == m).map(|p| p.0);
-        let lo = xs.clone().fold(f64::INFINITY, f64::min);
-        let hi = xs.fold(f64::NEG_INFINITY, f64::max);
-        (lo <= hi).then_some((lo, hi))
-    };
-    match t.mf {
-        Membership::Points(ref p) | Membership::Discrete(ref p) | Membership::Singletons(ref p) => {
-            peak(p)
-        }
-        Membership::Singleton(x) => at(x),
-        Membership::Triangle { b, .. } => at(b),
-        Membership::Trapezoid { b, c, .. } | Membership::PiShape { b, c, .. } => Some((b, c)),
-        Membership::Rectangle { start, end } => Some((start.min(end), start.max(end))),
-        Membership::Gaussian { mean, .. } => at(mean),
-        Membership::GaussianProduct { mean_a, mean_b, .. } => {
-            Some((mean_a.min(mean_b), mean_a.max(mean_b)))
-        }
-        Membership::Bell { center, .. }
-        | Membership::Cosine { center, .. }
-        | Membership::Spike { center, .. } => at(center),
-        Membership::Ramp { end, .. } | Membership::SShape { end, .. } => at(end),
-        Membership::ZShape { start, .. } | Membership::Binary { start, .. } => at(start),
-        Membership::Sigmoid { inflection, .. } => at(inflection),
-        _ => None,
-    }
+    (row(t.mf.kind()).facts.core)(&t.mf.params())
 }
 
 fn block(fb: &FunctionBlock, out: &mut Vec<Diagnostic>) {
@@ -551,106 +481,9 @@ fn membership_problem(t: &Term, inputs: usize) -> Option<String> {
     if !(0.0..=1.0).contains(&h) {
         return Some(format!("height {} is outside [0, 1]", num(h)));
     }
-    let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
-    let ordered = |xs: &[f64]| xs.windows(2).all(|w| w[0] <= w[1]);
-    let order_msg = |names: &str, xs: &[f64]| {
-        let shown: Vec<String> = xs.iter().map(|&x| num(x)).collect();
-        format!("needs {names}, found {}", shown.join(", "))
-    };
-    let positive = |what: &str, x: f64| {
-        (x <= 0.0).then(|| format!("{what} must be positive, found {}", num(x)))
-    };
     let params: Vec<f64> = t.mf.params();
-    if !finite(&params) {
+    if !params.iter().all(|x| x.is_finite()) {
         return Some("a parameter is not a finite number".to_string());
     }
-    match t.mf {
-        Membership::Points(ref p) | Membership::Discrete(ref p) => {
-            if p.is_empty() {
-                return Some("the point list is empty".to_string());
-            }
-            if let Some(w) = p.windows(2).find(|w| w[1].0 < w[0].0) {
-                return Some(format!(
-                    "points must have increasing x, but {} comes after {}",
-                    num(w[1].0),
-                    num(w[0].0)
-                ));
-            }
-            membership_values(p)
-        }
-        Membership::Singletons(ref p) => membership_values(p),
-        Membership::Singleton(_) | Membership::Constant(_) => None,
-        Membership::Triangle { a, b, c } => {
-            (!ordered(&[a, b, c])).then(|| order_msg("a ≤ b ≤ c", &[a, b, c]))
-        }
-        Membership::Trapezoid { a, b, c, d } => {
-            (!ordered(&[a, b, c, d])).then(|| order_msg("a ≤ b ≤ c ≤ d", &[a, b, c, d]))
-        }
-        Membership::PiShape { a, b, c, d } => (!ordered(&[a, b, c, d])).then(|| {
-            order_msg(
-                "bottom-left ≤ top-left ≤ top-right ≤ bottom-right",
-                &[a, b, c, d],
-            )
-        }),
-        Membership::Rectangle { start, end } => {
-            (start > end).then(|| order_msg("start ≤ end", &[start, end]))
-        }
-        Membership::Gaussian { sigma, .. } => positive("the standard deviation", sigma),
-        Membership::GaussianProduct {
-            sigma_a, sigma_b, ..
-        } => positive("the first standard deviation", sigma_a)
-            .or_else(|| positive("the second standard deviation", sigma_b)),
-        Membership::Bell { width, slope, .. } => {
-            positive("the width", width).or_else(|| positive("the slope", slope))
-        }
-        Membership::Cosine { width, .. } | Membership::Spike { width, .. } => {
-            positive("the width", width)
-        }
-        Membership::Ramp { start, end } => {
-            (start == end).then(|| format!("a ramp needs start ≠ end, found {} twice", num(start)))
-        }
-        Membership::SShape { start, end } | Membership::ZShape { start, end } => {
-            (start >= end).then(|| order_msg("start < end", &[start, end]))
-        }
-        Membership::Concave { inflection, end } => (inflection == end)
-            .then(|| format!("a concave needs inflection ≠ end, found {} twice", num(end))),
-        Membership::Binary { start, direction } => (start == direction).then(|| {
-            format!(
-                "a binary needs direction ≠ start, found {} twice",
-                num(start)
-            )
-        }),
-        Membership::Sigmoid { .. }
-        | Membership::SigmoidDifference { .. }
-        | Membership::SigmoidProduct { .. } => None,
-        Membership::Linear(ref c) => (c.len() != inputs + 1).then(|| {
-            format!(
-                "Linear needs one coefficient per input plus a constant: {} expected, found {}",
-                inputs + 1,
-                c.len()
-            )
-        }),
-        Membership::Function { .. } => None,
-    }
-}
-
-fn membership_values(p: &[(f64, f64)]) -> Option<String> {
-    p.iter().find(|q| !(0.0..=1.0).contains(&q.1)).map(|q| {
-        format!(
-            "membership {} at x = {} is outside [0, 1]",
-            num(q.1),
-            num(q.0)
-        )
-    })
-}
-
-/// A number as a user would write it (`0.5`, `10`, `-inf`).
-fn num(x: f64) -> String {
-    if x.is_nan() {
-        "nan".to_string()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf" } else { "-inf" }.to_string()
-    } else {
-        format!("{x}")
-    }
+    (row(t.mf.kind()).facts.problem)(&params, inputs)
 }

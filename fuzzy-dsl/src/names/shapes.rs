@@ -65,6 +65,169 @@ pub struct ShapeRow {
     pub jfuzzylogic: Option<Spelling>,
     /// The fuzzylite 6 spelling, if any.
     pub fuzzylite: Option<Spelling>,
+    /// What the validator knows of the shape.
+    pub facts: Facts,
+}
+
+/// What the validator knows of a shape, from its numbers in model order
+/// ([`Membership::params`]; point lists as `x1 y1 x2 y2 …`).
+#[derive(Debug, Clone, Copy)]
+pub struct Facts {
+    /// Why the numbers (all finite) make no sense, if they do not; the second
+    /// argument is the block's number of inputs (a Sugeno `Linear` term needs one
+    /// coefficient per input plus a constant).
+    pub problem: fn(&[f64], usize) -> Option<String>,
+    /// The closed interval outside which μ is 0 (for a point list, the span of
+    /// its points); `None` when it reaches infinity.
+    pub support: fn(&[f64]) -> Option<(f64, f64)>,
+    /// Where μ is largest, for the "peaks outside its RANGE" warning; `None` for
+    /// shapes without a natural peak.
+    pub core: fn(&[f64]) -> Option<(f64, f64)>,
+    /// jFuzzyLogic's estimate of where an unbounded μ is practically non-zero
+    /// (a Gaussian: mean ± 4σ); `None` when it has none.
+    pub estimate: fn(&[f64]) -> Option<(f64, f64)>,
+}
+
+/// A shape with nothing to say: any finite numbers are fine, no support, no
+/// core, no estimate.
+const UNKNOWN: Facts = Facts {
+    problem: |_, _| None,
+    support: |_| None,
+    core: |_| None,
+    estimate: |_| None,
+};
+
+impl ShapeRow {
+    const fn problem(mut self, f: fn(&[f64], usize) -> Option<String>) -> ShapeRow {
+        self.facts.problem = f;
+        self
+    }
+    const fn support(mut self, f: fn(&[f64]) -> Option<(f64, f64)>) -> ShapeRow {
+        self.facts.support = f;
+        self
+    }
+    const fn core(mut self, f: fn(&[f64]) -> Option<(f64, f64)>) -> ShapeRow {
+        self.facts.core = f;
+        self
+    }
+    const fn estimate(mut self, f: fn(&[f64]) -> Option<(f64, f64)>) -> ShapeRow {
+        self.facts.estimate = f;
+        self
+    }
+}
+
+/// A number as a user would write it in a message (`0.5`, `10`, `-inf`, `nan`).
+pub fn shown(x: f64) -> String {
+    if x.is_nan() {
+        "nan".to_string()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else {
+        format!("{x}")
+    }
+}
+
+/// `needs a ≤ b ≤ c, found …` unless `xs` is ascending.
+fn ordered(names: &str, xs: &[f64]) -> Option<String> {
+    (!xs.windows(2).all(|w| w[0] <= w[1])).then(|| {
+        let found: Vec<String> = xs.iter().map(|&x| shown(x)).collect();
+        format!("needs {names}, found {}", found.join(", "))
+    })
+}
+
+/// `… must be positive, found …` unless `x > 0`.
+fn positive(what: &str, x: f64) -> Option<String> {
+    (x <= 0.0).then(|| format!("{what} must be positive, found {}", shown(x)))
+}
+
+/// `a <shape> needs <b> ≠ <a>, found … twice` when `a == b`.
+fn distinct(shape: &str, names: &str, a: f64, b: f64) -> Option<String> {
+    (a == b).then(|| format!("a {shape} needs {names}, found {} twice", shown(a)))
+}
+
+fn at(x: f64) -> Option<(f64, f64)> {
+    Some((x, x))
+}
+
+fn between(a: f64, b: f64) -> Option<(f64, f64)> {
+    Some((a.min(b), a.max(b)))
+}
+
+fn around(c: f64, d: f64) -> Option<(f64, f64)> {
+    Some((c - d.abs(), c + d.abs()))
+}
+
+fn hull(a: Option<(f64, f64)>, b: Option<(f64, f64)>) -> Option<(f64, f64)> {
+    let (a, b) = (a?, b?);
+    Some((a.0.min(b.0), a.1.max(b.1)))
+}
+
+/// The span of a point list's x values.
+fn span(p: &[f64]) -> Option<(f64, f64)> {
+    let xs = p.chunks_exact(2).map(|q| q[0]);
+    let lo = xs.clone().fold(f64::INFINITY, f64::min);
+    let hi = xs.fold(f64::NEG_INFINITY, f64::max);
+    Some((lo, hi))
+}
+
+/// Where a point list is highest.
+fn peak(p: &[f64]) -> Option<(f64, f64)> {
+    let m = p
+        .chunks_exact(2)
+        .map(|q| q[1])
+        .fold(f64::NEG_INFINITY, f64::max);
+    let xs = p.chunks_exact(2).filter(|q| q[1] == m).map(|q| q[0]);
+    let lo = xs.clone().fold(f64::INFINITY, f64::min);
+    let hi = xs.fold(f64::NEG_INFINITY, f64::max);
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// A point list's memberships outside [0, 1].
+fn memberships(p: &[f64]) -> Option<String> {
+    p.chunks_exact(2)
+        .find(|q| !(0.0..=1.0).contains(&q[1]))
+        .map(|q| {
+            format!(
+                "membership {} at x = {} is outside [0, 1]",
+                shown(q[1]),
+                shown(q[0])
+            )
+        })
+}
+
+/// A point list's problem: empty, x decreasing, or memberships outside [0, 1].
+fn point_list(p: &[f64]) -> Option<String> {
+    if p.is_empty() {
+        return Some("the point list is empty".to_string());
+    }
+    if let Some(w) = p
+        .chunks_exact(2)
+        .collect::<Vec<_>>()
+        .windows(2)
+        .find(|w| w[1][0] < w[0][0])
+    {
+        return Some(format!(
+            "points must have increasing x, but {} comes after {}",
+            shown(w[1][0]),
+            shown(w[0][0])
+        ));
+    }
+    memberships(p)
+}
+
+/// `needs start < end, found …`.
+fn order_lt(p: &[f64]) -> String {
+    format!("needs start < end, found {}, {}", shown(p[0]), shown(p[1]))
+}
+
+fn sugeno_linear(c: &[f64], inputs: usize) -> Option<String> {
+    (c.len() != inputs + 1).then(|| {
+        format!(
+            "Linear needs one coefficient per input plus a constant: {} expected, found {}",
+            inputs + 1,
+            c.len()
+        )
+    })
 }
 
 fn same(p: [f64; 4]) -> [f64; 4] {
@@ -92,6 +255,7 @@ const fn shape(
         count: Some(params.len()),
         jfuzzylogic,
         fuzzylite,
+        facts: UNKNOWN,
     }
 }
 
@@ -106,6 +270,7 @@ const fn variadic(
         count: None,
         jfuzzylogic,
         fuzzylite,
+        facts: UNKNOWN,
     }
 }
 
@@ -113,39 +278,65 @@ use ShapeKind as K;
 
 /// Every shape, in fuzzylite's order.
 pub const SHAPES: &[ShapeRow] = &[
-    variadic(K::Points, None, None),
-    shape(K::Singleton, &["x"], None, None),
-    variadic(K::Singletons, spelled("SINGLETONS", ""), None),
+    variadic(K::Points, None, None)
+        .problem(|p, _| point_list(p))
+        .support(span)
+        .core(peak),
+    shape(K::Singleton, &["x"], None, None)
+        .support(|p| at(p[0]))
+        .core(|p| at(p[0])),
+    variadic(K::Singletons, spelled("SINGLETONS", ""), None)
+        .problem(|p, _| memberships(p))
+        .support(span)
+        .core(peak),
     shape(
         K::Triangle,
         &["a", "b", "c"],
         spelled("TRIAN", "a b c"),
         spelled("Triangle", "a b c"),
-    ),
+    )
+    .problem(|p, _| ordered("a ≤ b ≤ c", p))
+    .support(|p| Some((p[0], p[2])))
+    .core(|p| at(p[1])),
     shape(
         K::Trapezoid,
         &["a", "b", "c", "d"],
         spelled("TRAPE", "a b c d"),
         spelled("Trapezoid", "a b c d"),
-    ),
+    )
+    .problem(|p, _| ordered("a ≤ b ≤ c ≤ d", p))
+    .support(|p| Some((p[0], p[3])))
+    .core(|p| Some((p[1], p[2]))),
     shape(
         K::Rectangle,
         &["start", "end"],
         None,
         spelled("Rectangle", "start end"),
-    ),
+    )
+    .problem(|p, _| ordered("start ≤ end", p))
+    .support(|p| between(p[0], p[1]))
+    .core(|p| between(p[0], p[1])),
     shape(
         K::Gaussian,
         &["mean", "sigma"],
         spelled("GAUSS", "mean sigma"),
         spelled("Gaussian", "mean sigma"),
-    ),
+    )
+    .problem(|p, _| positive("the standard deviation", p[1]))
+    .core(|p| at(p[0]))
+    .estimate(|p| around(p[0], 4.0 * p[1])),
     shape(
         K::GaussianProduct,
         &["mean_a", "sigma_a", "mean_b", "sigma_b"],
         spelled("GAUSS2", "mean1 sigma1 mean2 sigma2"),
         spelled("GaussianProduct", "meanA sigmaA meanB sigmaB"),
-    ),
+    )
+    .problem(|p, _| {
+        positive("the first standard deviation", p[1])
+            .or_else(|| positive("the second standard deviation", p[3]))
+    })
+    .core(|p| between(p[0], p[2]))
+    .estimate(|p| hull(around(p[0], 4.0 * p[1]), around(p[2], 4.0 * p[3]))),
     // jFuzzyLogic MembershipFunctionGenBell(a, b, mean): width a, slope b, centre mean.
     shape(
         K::Bell,
@@ -157,7 +348,10 @@ pub const SHAPES: &[ShapeRow] = &[
             from_model: |[c, w, s, _]| [w, s, c, 0.0],
         }),
         spelled("Bell", "center width slope"),
-    ),
+    )
+    .problem(|p, _| positive("the width", p[1]).or_else(|| positive("the slope", p[2])))
+    .core(|p| at(p[0]))
+    .estimate(|p| around(p[0], 999f64.powf(1.0 / (2.0 * p[2])) * p[1])),
     // jFuzzyLogic COSINE net_max offset: (cos(π (x - offset) / net_max) + 1) / 2 on
     // offset ± net_max, i.e. fuzzylite's Cosine with width 2·net_max.
     shape(
@@ -170,13 +364,18 @@ pub const SHAPES: &[ShapeRow] = &[
             from_model: |[c, w, _, _]| [w / 2.0, c, 0.0, 0.0],
         }),
         spelled("Cosine", "center width"),
-    ),
+    )
+    .problem(|p, _| positive("the width", p[1]))
+    .support(|p| Some((p[0] - p[1] / 2.0, p[0] + p[1] / 2.0)))
+    .core(|p| at(p[0])),
     shape(
         K::Ramp,
         &["start", "end"],
         None,
         spelled("Ramp", "start end"),
-    ),
+    )
+    .problem(|p, _| distinct("ramp", "start ≠ end", p[0], p[1]))
+    .core(|p| at(p[1])),
     // jFuzzyLogic SIGM gain t0: 1 / (1 + exp(-gain (x - t0))).
     shape(
         K::Sigmoid,
@@ -188,7 +387,9 @@ pub const SHAPES: &[ShapeRow] = &[
             from_model: |[c, g, _, _]| [g, c, 0.0, 0.0],
         }),
         spelled("Sigmoid", "inflection slope"),
-    ),
+    )
+    .core(|p| at(p[0]))
+    .estimate(|p| around(p[0], 9.0 / p[1])),
     // jFuzzyLogic DSIGM a1 c1 a2 c2: sig(a1, c1) - sig(a2, c2).
     shape(
         K::SigmoidDifference,
@@ -200,7 +401,8 @@ pub const SHAPES: &[ShapeRow] = &[
             from_model: |[c1, g1, g2, c2]| [g1, c1, g2, c2],
         }),
         spelled("SigmoidDifference", "left rising falling right"),
-    ),
+    )
+    .estimate(|p| hull(around(p[0], 9.0 / p[1]), around(p[3], 9.0 / p[2]))),
     shape(
         K::SigmoidProduct,
         &["left", "rising", "falling", "right"],
@@ -212,40 +414,55 @@ pub const SHAPES: &[ShapeRow] = &[
         &["start", "end"],
         None,
         spelled("SShape", "start end"),
-    ),
+    )
+    .problem(|p, _| (p[0] >= p[1]).then(|| order_lt(p)))
+    .core(|p| at(p[1])),
     shape(
         K::ZShape,
         &["start", "end"],
         None,
         spelled("ZShape", "start end"),
-    ),
+    )
+    .problem(|p, _| (p[0] >= p[1]).then(|| order_lt(p)))
+    .core(|p| at(p[0])),
     shape(
         K::PiShape,
         &["a", "b", "c", "d"],
         None,
         spelled("PiShape", "bottomLeft topLeft topRight bottomRight"),
-    ),
+    )
+    .problem(|p, _| ordered("bottom-left ≤ top-left ≤ top-right ≤ bottom-right", p))
+    .support(|p| Some((p[0], p[3])))
+    .core(|p| Some((p[1], p[2]))),
     shape(
         K::Concave,
         &["inflection", "end"],
         None,
         spelled("Concave", "inflection end"),
-    ),
+    )
+    .problem(|p, _| distinct("concave", "inflection ≠ end", p[1], p[0])),
     shape(
         K::Spike,
         &["center", "width"],
         None,
         spelled("Spike", "center width"),
-    ),
+    )
+    .problem(|p, _| positive("the width", p[1]))
+    .core(|p| at(p[0])),
     shape(
         K::Binary,
         &["start", "direction"],
         None,
         spelled("Binary", "start direction"),
-    ),
+    )
+    .problem(|p, _| distinct("binary", "direction ≠ start", p[0], p[1]))
+    .core(|p| at(p[0])),
     shape(K::Constant, &["value"], None, spelled("Constant", "value")),
-    variadic(K::Discrete, None, spelled("Discrete", "x1 y1 x2 y2 …")),
-    variadic(K::Linear, None, spelled("Linear", "c1 c2 … constant")),
+    variadic(K::Discrete, None, spelled("Discrete", "x1 y1 x2 y2 …"))
+        .problem(|p, _| point_list(p))
+        .support(span)
+        .core(peak),
+    variadic(K::Linear, None, spelled("Linear", "c1 c2 … constant")).problem(sugeno_linear),
     variadic(
         K::Function,
         spelled("FUNCTION", ""),
