@@ -36,10 +36,17 @@ pub struct Ray {
 /// The robot's distance sensors: N rays, each with its angle and range. Readings
 /// are slices with one entry per ray, in this order. The default is the paper's
 /// set ([`PAPER_ANGLES_DEG`] at [`PAPER_RANGE`]).
+///
+/// It serializes as its list of rays; what every step needs of them (the reach,
+/// each angle's sine and cosine) is computed once, when the rays are set.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(transparent)]
+#[serde(from = "Vec<Ray>", into = "Vec<Ray>")]
 pub struct SensorSet {
     rays: Vec<Ray>,
+    /// [`Self::reach`], kept.
+    reach: f64,
+    /// Each ray's `(sin, cos)` of its angle, for [`Self::controller_view`].
+    sin_cos: Vec<(f64, f64)>,
 }
 
 impl Default for SensorSet {
@@ -48,10 +55,31 @@ impl Default for SensorSet {
     }
 }
 
+impl From<Vec<Ray>> for SensorSet {
+    fn from(rays: Vec<Ray>) -> Self {
+        SensorSet::new(rays)
+    }
+}
+
+impl From<SensorSet> for Vec<Ray> {
+    fn from(s: SensorSet) -> Self {
+        s.rays
+    }
+}
+
 impl SensorSet {
     /// A set of `rays` (check it with [`Self::validate`]).
     pub fn new(rays: Vec<Ray>) -> SensorSet {
-        SensorSet { rays }
+        let reach = rays.iter().map(|r| r.range).fold(0.0, f64::max);
+        let sin_cos = rays
+            .iter()
+            .map(|r| r.angle_deg.to_radians().sin_cos())
+            .collect();
+        SensorSet {
+            rays,
+            reach,
+            sin_cos,
+        }
     }
 
     /// Rays at `angles_deg`, all of range `range` cm.
@@ -60,7 +88,7 @@ impl SensorSet {
             .iter()
             .map(|&angle_deg| Ray { angle_deg, range })
             .collect();
-        SensorSet { rays }
+        SensorSet::new(rays)
     }
 
     /// The paper's three rays with range `range` cm.
@@ -76,14 +104,16 @@ impl SensorSet {
     /// The longest range, cm (0 without rays): what a side without rays reads in
     /// [`Self::group`], and the scale of the controllers' distances.
     pub fn reach(&self) -> f64 {
-        self.rays.iter().map(|r| r.range).fold(0.0, f64::max)
+        self.reach
     }
 
     /// Gives every ray range `range` cm.
     pub fn set_range(&mut self, range: f64) {
-        for r in &mut self.rays {
+        let mut rays = std::mem::take(&mut self.rays);
+        for r in &mut rays {
             r.range = range;
         }
+        *self = SensorSet::new(rays);
     }
 
     /// Replaces the rays by rays at `angles_deg` with this set's [`Self::reach`].
@@ -165,8 +195,7 @@ impl SensorSet {
     pub fn controller_view(&self, readings: &[f64], radius: f64) -> [f64; 3] {
         let mut g = self.group(readings);
         let corridor = radius + CORRIDOR_MARGIN;
-        for (m, a) in readings.iter().zip(self.rays.iter().map(|r| r.angle_deg)) {
-            let (sin, cos) = a.to_radians().sin_cos();
+        for (m, &(sin, cos)) in readings.iter().zip(&self.sin_cos) {
             if cos > 1e-9 && m * sin.abs() < corridor {
                 g[1] = g[1].min(m * cos);
             }
