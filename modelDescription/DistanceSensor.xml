@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DistanceSensor" guid="{0e104586-b01a-f5a1-4b3a-8f4aeab08f8e}" description="Three distance rays against segment obstacles, with the sensor memory" author="The wmr-fuzzy developers" version="0.1.0" copyright="Copyright (c) 2026 The wmr-fuzzy developers" license="MIT OR Apache-2.0" generationTool="wmr-fuzzy fmu-pack 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DistanceSensor" guid="{12692d12-1cd7-34ff-9386-856ef0d9357a}" description="Three distance rays against segment obstacles, with the sensor memory" author="The wmr-fuzzy developers" version="0.1.0" copyright="Copyright (c) 2026 The wmr-fuzzy developers" license="MIT OR Apache-2.0" generationTool="wmr-fuzzy fmu-pack 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DistanceSensor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -83,6 +83,10 @@
     <ScalarVariable name="m_right" valueReference="15" description="Right reading after the sensor memory" causality="output" variability="continuous" initial="calculated">
       <Real unit="cm"/>
     </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="collisions" valueReference="16" description="Collision events so far: communication points at which the body (default radius) touches an obstacle after not touching one" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -92,6 +96,7 @@
       <Unknown index="14" dependencies="6 7 8" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="15" dependencies="6 7 8" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="16" dependencies="6 7 8" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="17" dependencies="6 7" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -100,6 +105,7 @@
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
+      <Unknown index="17"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PositionDirection" guid="{0a9197d8-ff3a-3fad-2a29-8aa63c240c3f}" description="Distance and heading error from the robot to its target" author="The wmr-fuzzy developers" version="0.1.0" copyright="Copyright (c) 2026 The wmr-fuzzy developers" license="MIT OR Apache-2.0" generationTool="wmr-fuzzy fmu-pack 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PositionDirection" guid="{8cfc2dc0-6edb-fb8d-c9cd-28db7655e476}" description="Distance and heading error from the robot to its target" author="The wmr-fuzzy developers" version="0.1.0" copyright="Copyright (c) 2026 The wmr-fuzzy developers" license="MIT OR Apache-2.0" generationTool="wmr-fuzzy fmu-pack 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PositionDirection" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="cm"><BaseUnit m="1" factor="0.01"/></Unit>
@@ -47,15 +47,21 @@
     <ScalarVariable name="delta_theta" valueReference="6" description="theta - atan2(target_x - x, target_y - y), wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="arrived" valueReference="7" description="Within 5 cm of the target at this or an earlier communication point (latched, as in wmr simulate)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="6" dependencies="1 2 4 5" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="7" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 4 5" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
       <Unknown index="7"/>
+      <Unknown index="8"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

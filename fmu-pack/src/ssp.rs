@@ -69,12 +69,14 @@ pub enum Direction {
 pub type SystemConnector<'a> = (&'a str, Direction, &'a str, &'a str);
 
 /// Robot.ssp's own connectors.
-pub const ROBOT_SYSTEM_CONNECTORS: [SystemConnector<'static>; 5] = [
+pub const ROBOT_SYSTEM_CONNECTORS: [SystemConnector<'static>; 7] = [
     ("target_x", Direction::Input, "position", "target_x"),
     ("target_y", Direction::Input, "position", "target_y"),
     ("x", Direction::Output, "kinematics", "x"),
     ("y", Direction::Output, "kinematics", "y"),
     ("theta", Direction::Output, "kinematics", "theta"),
+    ("arrived", Direction::Output, "position", "arrived"),
+    ("collisions", Direction::Output, "sensor", "collisions"),
 ];
 
 /// The parameter set file inside Robot.ssp.

@@ -128,7 +128,9 @@ pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<Prototype, Res
 pub fn create(proto: &Prototype, ctx: &Context) -> Result<Box<dyn Model>, FclError> {
     Ok(match proto.info.kind {
         ModelKind::Kinematics => Box::new(models::kinematics::Kinematics::default()),
-        ModelKind::PositionDirection => Box::new(models::position_direction::PositionDirection),
+        ModelKind::PositionDirection => {
+            Box::new(models::position_direction::PositionDirection::default())
+        }
         ModelKind::DistanceSensor => Box::new(models::distance_sensor::DistanceSensor::default()),
         ModelKind::Robot => Box::new(models::robot_fmu::RobotModel::new(ctx)),
         ModelKind::Formation => {

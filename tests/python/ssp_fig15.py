@@ -7,11 +7,14 @@ Checks, and prints one line per check and the final state:
 - SystemStructure.ssd and resources/Robot.ssv validate against the SSP 1.0
   schemas fmpy ships (fmpy/ssp/schema/, with lxml);
 - the system binds resources/Robot.ssv and has the connectors target_x,
-  target_y (inputs) and x, y, theta (outputs), each with a unit;
+  target_y (inputs) and x, y, theta, arrived, collisions (outputs), the Reals
+  each with a unit;
 - every input of every component FMU is connected;
 - simulate_ssp(ssp, stop_time, step_size=0.05, parameter_set=read_ssv(...))
   gets within 5 cm of the target with no collision (body radius 5 cm against
-  every obstacle of the set, at every step).
+  every obstacle of the set, at every step), and the system outputs arrived
+  and collisions (computed by the PositionDirection and DistanceSensor FMUs)
+  say the same.
 
 fmpy 0.3.32 applies no String parameters and feeds a system input only from
 its `input=` argument (else 0.0). So this script lets set_value also set
@@ -52,7 +55,8 @@ def check_structure(ssp):
     sources = [b.source for b in ssd.system.parameterBindings]
     assert sources == [SSV], f"parameter bindings {sources}"
     kinds = {c.name: c.kind for c in ssd.system.connectors}
-    want = {"target_x": "input", "target_y": "input", "x": "output", "y": "output", "theta": "output"}
+    want = {"target_x": "input", "target_y": "input", "x": "output", "y": "output", "theta": "output",
+            "arrived": "output", "collisions": "output"}
     for name, kind in want.items():
         assert kinds.get(name) == kind, f"system connector {name}: {kinds.get(name)}, want {kind}"
     with zipfile.ZipFile(ssp) as z:
@@ -60,7 +64,8 @@ def check_structure(ssp):
     ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
           "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
     for c in ssd_xml.findall("ssd:System/ssd:Connectors/ssd:Connector", ns):
-        assert c.find("ssc:Real", ns).get("unit"), f"system connector {c.get('name')} has no unit"
+        real = c.find("ssc:Real", ns)
+        assert real is None or real.get("unit"), f"system connector {c.get('name')} has no unit"
     ends = {(c.endElement, c.endConnector) for c in ssd.system.connections}
     unzipped = fmpy.extract(ssp)
     for comp in ssd.system.elements:
@@ -116,7 +121,9 @@ def main():
           f"theta = {r['theta'][-1]:.3f} rad; target ({tx:g}, {ty:g})")
     print(f"arrived (within {REACHED_CM:g} cm) at {t[k - 1]:.2f} s" if reached else "did not arrive")
     print(f"minimum clearance up to arrival {clearance:.2f} cm ({len(obstacles)} obstacles)")
-    ok = reached and clearance > 0.0
+    arrived_out, collisions_out = bool(r["arrived"][-1]), int(r["collisions"][-1])
+    print(f"system outputs at the end: arrived = {arrived_out}, collisions = {collisions_out}")
+    ok = reached and clearance > 0.0 and arrived_out and collisions_out == 0
     print("1 passed, 0 failed" if ok else "0 passed, 1 failed")
     return 0 if ok else 1
 

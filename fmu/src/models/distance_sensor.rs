@@ -1,5 +1,6 @@
 //! `DistanceSensor`: three rays (−30°, 0, +30°) against segment obstacles, plus
-//! the sensor memory the robot puts in front of its controller.
+//! the sensor memory the robot puts in front of its controller, and a count of
+//! the robot body's collisions with the obstacles.
 
 use super::defaults::{fig16, ROBOT_EXPERIMENT};
 use super::memory_vars::{self, memory_params, FRONT_HOLD_DOC, RELEASE_DOC, SIDE_HOLD_DOC};
@@ -19,6 +20,7 @@ use robot::world::obstacles::ObstacleMap;
 pub struct Readings {
     raw: [f64; 3],
     view: [f64; 3],
+    collisions: i32,
 }
 
 fn fig16_obstacles() -> Value {
@@ -48,6 +50,7 @@ crate::variables! {
         M_LEFT = real("m_left", |r| r.view[0]).unit("cm").doc("Left reading after the sensor memory (the controller's input)").depends(&[X, Y, THETA]),
         M_FRONT = real("m_front", |r| r.view[1]).unit("cm").doc("Front reading after the sensor memory, lowered to the distance ahead of a side point in the body's swept corridor (the controller's input)").depends(&[X, Y, THETA]),
         M_RIGHT = real("m_right", |r| r.view[2]).unit("cm").doc("Right reading after the sensor memory").depends(&[X, Y, THETA]),
+        COLLISIONS = integer("collisions", |r| r.collisions).doc("Collision events so far: communication points at which the body (default radius) touches an obstacle after not touching one").depends(&[X, Y]),
     }
 }
 
@@ -69,6 +72,12 @@ pub fn info() -> ModelInfo {
 struct SensorState {
     memory: MemoryState,
     travel: f64,
+    /// Collision events so far.
+    #[serde(default)]
+    collisions: i32,
+    /// Whether the body touched an obstacle at the last communication point.
+    #[serde(default)]
+    in_contact: bool,
 }
 
 /// The sensor: parameters read at initialization plus the memory state.
@@ -129,7 +138,22 @@ impl DistanceSensor {
             &mut view,
         );
         let view = [view[0], view[1], view[2]];
-        write_outputs(VARIABLES, 0, &Readings { raw, view }, v);
+        let touching = map.nearest_distance(pose.position()) - radius <= 0.0;
+        if touching && !self.state.in_contact {
+            self.state.collisions += 1;
+        }
+        self.state.in_contact = touching;
+        let collisions = self.state.collisions;
+        write_outputs(
+            VARIABLES,
+            0,
+            &Readings {
+                raw,
+                view,
+                collisions,
+            },
+            v,
+        );
     }
 }
 
@@ -139,7 +163,7 @@ impl Model for DistanceSensor {
         // The memory starts from the first reading, as the robot's does.
         self.state = SensorState {
             memory: MemoryState::for_sensors(&sensors),
-            travel: 0.0,
+            ..SensorState::default()
         };
         self.sensors = sensors;
         self.memory = memory;
