@@ -9,7 +9,7 @@ pub enum RulesError {
     #[error("rules is empty: give FCL text or a file name")]
     Empty,
     /// A relative file name, and the master gave no resource location.
-    #[error("rules file {0:?}: no resource directory")]
+    #[error("rules file '{0}': the master gave no resource directory to find it in")]
     NoResources(String),
     /// The file cannot be read.
     #[error("rules file {}: {source}", path.display())]

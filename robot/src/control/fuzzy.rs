@@ -21,7 +21,7 @@ pub enum RulesError {
     #[error("{0}")]
     Fcl(String),
     /// The rules lack a variable the controller reads or writes.
-    #[error("{context}the {rules} have no {kind} variable `{name}` (need {need:?})")]
+    #[error("{context}the {rules} have no {kind} variable `{name}` (need {})", need.join(", "))]
     MissingVariable {
         /// A prefix naming the rule file (`formation.fcl: `), or empty.
         context: String,
