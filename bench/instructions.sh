@@ -23,7 +23,7 @@ if ! command -v valgrind >/dev/null 2>&1; then
   exit 1
 fi
 if [ -z "${FCL:-}" ]; then
-  cargo build --quiet --release -p fuzzy-dsl --bin fcl
+  cargo build --quiet --release -p fcl --bin fcl
   target_dir=$(cargo metadata --format-version 1 --no-deps |
     sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')
   FCL="$target_dir/release/fcl"

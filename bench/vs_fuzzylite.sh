@@ -36,7 +36,7 @@ else
   while IFS= read -r f; do files+=("$f"); done < <(find "$EXAMPLES/mamdani" -name '*.fcl' | sort)
 fi
 
-cargo build --quiet --release -p fuzzy-dsl --bin fcl
+cargo build --quiet --release -p fcl --bin fcl
 target_dir=$(cargo metadata --format-version 1 --no-deps |
   sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')
 FCL="$target_dir/release/fcl"
