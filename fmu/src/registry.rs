@@ -97,13 +97,7 @@ pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<Prototype, Res
                 source,
             }
         })?;
-        if info.guid() != guid {
-            return Err(ResolveError::Mismatch {
-                dir: dir.to_owned(),
-                found: info.guid(),
-                guid: guid.to_string(),
-            });
-        }
+        same_guid(&info, guid, dir)?;
         return Ok(info.into());
     }
     let (info, engine) =
@@ -111,16 +105,23 @@ pub fn resolve(guid: &str, resource_dir: Option<&Path>) -> Result<Prototype, Res
             guid: guid.to_string(),
             source,
         })?;
-    if info.guid() != guid {
-        return Err(ResolveError::Mismatch {
-            dir: dir.to_owned(),
-            found: info.guid(),
-            guid: guid.to_string(),
-        });
-    }
+    same_guid(&info, guid, dir)?;
     Ok(Prototype {
         info,
         engine: Some(engine),
+    })
+}
+
+/// Checks that the model rebuilt from the resources in `dir` is the one the master asked for.
+fn same_guid(info: &ModelInfo, guid: &str, dir: &Path) -> Result<(), ResolveError> {
+    let found = info.guid();
+    if found == guid {
+        return Ok(());
+    }
+    Err(ResolveError::Mismatch {
+        dir: dir.to_owned(),
+        found,
+        guid: guid.to_string(),
     })
 }
 
